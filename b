@@ -1,0 +1,296 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Kestrel's one entry tool. `./b help` lists the commands.
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+cd "$ROOT"
+
+# every Debian package the project needs to build, test, benchmark and run
+PACKAGES=(
+    cmake ninja-build g++ pkg-config ccache git          # toolchain
+    clang-format clang-tidy                              # formatting and linting
+    libeigen3-dev                                        # linear algebra
+    libyaml-cpp-dev                                      # configuration files
+    libtinyxml2-dev                                      # URDF parsing
+    libgtest-dev libgmock-dev                            # tests
+    libbenchmark-dev                                     # benchmarks
+    libmujoco-dev libosmesa6-dev                         # simulation and headless rendering
+    liborocos-kdl-dev liburdfdom-dev                     # independent kinematics peers for tests and benchmarks
+    libpng-dev                                           # image files
+    ffmpeg                                               # simulator videos
+)
+
+PRESET="${KESTREL_PRESET:-release}"
+JOBS="${KESTREL_JOBS:-$(nproc)}"
+
+die() {
+    echo "b: $*" >&2
+    exit 2
+}
+
+usage() {
+    cat <<'EOF'
+usage: ./b <command> [args]
+
+  setup                     install every Debian package Kestrel needs (idempotent)
+  build [target] [--preset P]
+                            configure and build (presets: release (default), debug, asan, tsan)
+  test [--preset P|--asan|--tsan] [--all|--slow] [-- ctest args]
+                            set up, build and run the tests; the default set leaves out tests labelled 'slow'
+  run <role> [-- args]      build and run a role (an executable in roles/), e.g. ./b run demo
+  bench [area] [-- args]    build and run benchmarks (bench_<area>), all areas without a name
+  format [--check]          clang-format every C++ file (or only check)
+  lint                      clang-tidy over the project's sources
+  module new <layer>/<Name> generate a module folder with a failing test that asks to be written
+EOF
+}
+
+missing_packages() {
+    local missing=()
+    for p in "${PACKAGES[@]}"; do
+        if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+            missing+=("$p")
+        fi
+    done
+    echo "${missing[@]:-}"
+}
+
+cmd_setup() {
+    local missing
+    missing="$(missing_packages)"
+    if [ -z "$missing" ]; then
+        echo "b setup: all ${#PACKAGES[@]} packages are installed"
+        return 0
+    fi
+    echo "b setup: installing: $missing"
+    if [ "$(id -u)" -eq 0 ]; then
+        export DEBIAN_FRONTEND=noninteractive
+        apt-get update -q
+        # shellcheck disable=SC2086
+        apt-get install -y -q --no-install-recommends $missing
+    else
+        echo "b setup: not root; run this, then ./b setup again:" >&2
+        echo "  sudo apt-get update && sudo apt-get install -y --no-install-recommends $missing" >&2
+        exit 1
+    fi
+}
+
+parse_preset() {
+    # sets PRESET from --preset P / --asan / --tsan / --debug; leaves the rest in REST
+    REST=()
+    while [ $# -gt 0 ]; do
+        case "$1" in
+            --preset) PRESET="$2"; shift 2 ;;
+            --preset=*) PRESET="${1#*=}"; shift ;;
+            --asan) PRESET=asan; shift ;;
+            --tsan) PRESET=tsan; shift ;;
+            --debug) PRESET=debug; shift ;;
+            *) REST+=("$1"); shift ;;
+        esac
+    done
+}
+
+configure() {
+    local dir="build/$PRESET"
+    if [ ! -f "$dir/build.ninja" ]; then
+        cmake --preset "$PRESET" >/dev/null || cmake --preset "$PRESET"
+    fi
+}
+
+build() {
+    configure
+    if [ $# -gt 0 ]; then
+        cmake --build "build/$PRESET" -j "$JOBS" --target "$@"
+    else
+        cmake --build "build/$PRESET" -j "$JOBS"
+    fi
+}
+
+cmd_build() {
+    parse_preset "$@"
+    build "${REST[@]+"${REST[@]}"}"
+}
+
+cmd_test() {
+    parse_preset "$@"
+    local select=(-LE slow) extra=()
+    local i=0 args=("${REST[@]+"${REST[@]}"}")
+    while [ $i -lt ${#args[@]} ]; do
+        case "${args[$i]}" in
+            --all) select=() ;;
+            --slow) select=(-L slow) ;;
+            --) extra=("${args[@]:$((i + 1))}"); break ;;
+            *) extra+=("${args[$i]}") ;;
+        esac
+        i=$((i + 1))
+    done
+    cmd_setup
+    build
+    local log="build/$PRESET/ctest.log"
+    set +e
+    (cd "build/$PRESET" && ctest --output-on-failure --timeout 900 -j "$JOBS" "${select[@]+"${select[@]}"}" \
+        "${extra[@]+"${extra[@]}"}") 2>&1 | tee "$log"
+    local rc=${PIPESTATUS[0]}
+    set -e
+    echo
+    echo "b test: summary ($PRESET)"
+    grep -E "tests passed|tests failed|Total Test time|\*\*\*|Failed|Skipped" "$log" | tail -40 || true
+    exit "$rc"
+}
+
+cmd_run() {
+    [ $# -ge 1 ] || die "run: which role? (ls roles/)"
+    local role="$1"
+    shift
+    [ "${1:-}" = "--" ] && shift
+    build "role_$role"
+    exec "build/$PRESET/bin/$role" "$@"
+}
+
+cmd_bench() {
+    local area="" args=()
+    if [ $# -gt 0 ] && [ "$1" != "--" ]; then
+        area="$1"
+        shift
+    fi
+    [ "${1:-}" = "--" ] && shift
+    args=("$@")
+    configure
+    local targets
+    if [ -n "$area" ]; then
+        targets="bench_$area"
+    else
+        targets="$(cmake --build "build/$PRESET" --target help | sed -n 's/^\(bench_[A-Za-z0-9_]*\):.*/\1/p' | sort -u)"
+        [ -n "$targets" ] || die "bench: no benchmarks are defined"
+    fi
+    # shellcheck disable=SC2086
+    build $targets
+    echo "CPU: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores"
+    for t in $targets; do
+        echo "=== $t"
+        "build/$PRESET/bench/$t" "${args[@]+"${args[@]}"}"
+    done
+}
+
+cpp_files() {
+    git ls-files --cached --others --exclude-standard -- '*.cpp' '*.hpp' '*.h' '*.cc' | while read -r f; do
+        [ -f "$f" ] && echo "$f"
+    done
+}
+
+cmd_format() {
+    command -v clang-format >/dev/null || die "format: clang-format is missing; run ./b setup"
+    if [ "${1:-}" = "--check" ]; then
+        local bad=0
+        while read -r f; do
+            if ! clang-format --dry-run -Werror "$f" >/dev/null 2>&1; then
+                echo "needs formatting: $f"
+                bad=1
+            fi
+        done < <(cpp_files)
+        [ $bad -eq 0 ] && echo "b format: all files are formatted"
+        return $bad
+    fi
+    cpp_files | xargs -r clang-format -i
+}
+
+cmd_lint() {
+    configure
+    command -v clang-tidy >/dev/null || die "lint: clang-tidy is missing; run ./b setup"
+    git ls-files -- '*.cpp' | grep -v '/tests/\|/bench/' | xargs -r -P "$JOBS" -n 8 clang-tidy -p "build/$PRESET" --quiet
+}
+
+cmd_module() {
+    [ "${1:-}" = "new" ] || die "module: usage: ./b module new <layer>/<Name>"
+    local spec="${2:-}"
+    [[ "$spec" =~ ^([a-z]+)/([A-Z][A-Za-z0-9]*)$ ]] || die "module new: expected <layer>/<Name> like skill/Walk, got '$spec'"
+    local layer="${BASH_REMATCH[1]}" name="${BASH_REMATCH[2]}"
+    local dir="module/$layer/$name"
+    [ -e "$dir" ] && die "module new: $dir already exists"
+    mkdir -p "$dir/src" "$dir/tests" "$dir/config"
+    cat >"$dir/CMakeLists.txt" <<EOF
+# SPDX-License-Identifier: MIT
+kestrel_add_library(module_${layer}_${name} SOURCES src/${name}.cpp PUBLIC kestrel::framework kestrel::message)
+target_include_directories(kestrel_module_${layer}_${name} PUBLIC \${CMAKE_CURRENT_SOURCE_DIR}/src)
+kestrel_add_test(${layer}_${name} SOURCES tests/${name}_test.cpp DEPS kestrel::module_${layer}_${name})
+EOF
+    cat >"$dir/src/$name.hpp" <<EOF
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "kestrel/framework/Reactor.hpp"
+
+namespace kestrel::module::${layer} {
+
+    /// ${name}: TODO say what it does.
+    ///
+    /// Consumes: (messages and their triggers)
+    /// Emits:    (messages)
+    /// Config:   config/${name}.yaml
+    class ${name} : public Reactor {
+    public:
+        explicit ${name}(Environment environment);
+    };
+
+}  // namespace kestrel::module::${layer}
+EOF
+    cat >"$dir/src/$name.cpp" <<EOF
+// SPDX-License-Identifier: MIT
+#include "${name}.hpp"
+
+namespace kestrel::module::${layer} {
+
+    ${name}::${name}(Environment environment) : Reactor(std::move(environment)) {}
+
+}  // namespace kestrel::module::${layer}
+EOF
+    cat >"$dir/tests/${name}_test.cpp" <<EOF
+// SPDX-License-Identifier: MIT
+#include <gtest/gtest.h>
+
+#include "${name}.hpp"
+
+TEST(${name}, NeedsTests) {
+    FAIL() << "module/${layer}/${name} has no tests yet: write tests that prove what it does";
+}
+EOF
+    cat >"$dir/config/$name.yaml" <<EOF
+# ${name} configuration: every key with its default, unit and meaning
+log_level: info
+EOF
+    cat >"$dir/README.md" <<EOF
+# ${layer}/${name}
+
+## What it does
+
+## Consumes
+
+## Emits
+
+## Configuration
+\`config/${name}.yaml\`
+
+## How to see it work
+EOF
+    echo "b module new: created $dir"
+}
+
+[ $# -ge 1 ] || {
+    usage
+    exit 2
+}
+command="$1"
+shift
+case "$command" in
+    setup) cmd_setup "$@" ;;
+    build) cmd_build "$@" ;;
+    test) cmd_test "$@" ;;
+    run) parse_preset "$@"; cmd_run "${REST[@]+"${REST[@]}"}" ;;
+    bench) parse_preset "$@"; cmd_bench "${REST[@]+"${REST[@]}"}" ;;
+    format) cmd_format "$@" ;;
+    lint) cmd_lint "$@" ;;
+    module) cmd_module "$@" ;;
+    help | -h | --help) usage ;;
+    *) usage; die "unknown command '$command'" ;;
+esac
