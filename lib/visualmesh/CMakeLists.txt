@@ -4,10 +4,17 @@
 kestrel_add_library(visualmesh_lens INTERFACE)
 
 kestrel_add_library(visualmesh
-    SOURCES src/Shape.cpp src/Mesh.cpp src/MeshSet.cpp src/Lookup.cpp
-    PUBLIC kestrel::visualmesh_lens Eigen3::Eigen)
+    SOURCES src/Shape.cpp src/Mesh.cpp src/MeshSet.cpp src/Lookup.cpp src/Image.cpp src/Model.cpp
+            src/ReferenceEngine.cpp src/FastEngine.cpp src/KernelAvx2.cpp src/KernelAvx512.cpp
+    PUBLIC kestrel::visualmesh_lens Eigen3::Eigen
+    PRIVATE Threads::Threads)
+# only the kernel files get wider instruction sets; the engine calls them after a run-time CPU check
+set_source_files_properties(src/KernelAvx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+set_source_files_properties(src/KernelAvx512.cpp
+    PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw;-mfma;-mavx2")
 
 kestrel_add_test(visualmesh_lens SOURCES tests/Lens_test.cpp DEPS kestrel::visualmesh_lens)
 kestrel_add_test(visualmesh
-    SOURCES tests/Shape_test.cpp tests/Mesh_test.cpp tests/MeshSet_test.cpp tests/Lookup_test.cpp
+    SOURCES tests/Shape_test.cpp tests/Mesh_test.cpp tests/MeshSet_test.cpp tests/Lookup_test.cpp tests/Image_test.cpp tests/Model_test.cpp
+            tests/ReferenceEngine_test.cpp tests/FastEngine_test.cpp
     DEPS kestrel::visualmesh)

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// the interface between the fast engine and its per-instruction-set layer kernels
+
+#include <cstdint>
+
+#include "kestrel/visualmesh/Model.hpp"
+
+namespace kestrel::visualmesh::detail {
+
+    // a layer with its weights packed as (rows x padded_units), zero in the padding, padded_units a multiple of 8
+    struct PackedLayer {
+        int32_t inputs        = 0;
+        int32_t units         = 0;
+        int32_t padded_units  = 0;
+        int32_t sources       = 1;  // points gathered: 1 + slots, or 1
+        Activation activation = Activation::IDENTITY;
+        const float* weights  = nullptr;
+        const float* biases   = nullptr;
+    };
+
+    // one call: points [begin, end) of `in` (rows of in_stride floats) into `out` (rows of out_stride floats)
+    struct LayerCall {
+        const PackedLayer* layer  = nullptr;
+        const float* in           = nullptr;
+        int32_t in_stride         = 0;
+        float* out                = nullptr;
+        int32_t out_stride        = 0;
+        const int32_t* neighbours = nullptr;  // (n + 1) x slots
+        int32_t slots             = 0;
+        int32_t begin             = 0;
+        int32_t end               = 0;
+    };
+
+    void run_layer_scalar(const LayerCall& call);
+    void run_layer_avx2(const LayerCall& call);
+    void run_layer_avx512(const LayerCall& call);
+
+}  // namespace kestrel::visualmesh::detail
