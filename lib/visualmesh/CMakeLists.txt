@@ -18,3 +18,18 @@ kestrel_add_test(visualmesh
     SOURCES tests/Shape_test.cpp tests/Mesh_test.cpp tests/MeshSet_test.cpp tests/Lookup_test.cpp tests/Image_test.cpp tests/Model_test.cpp
             tests/ReferenceEngine_test.cpp tests/FastEngine_test.cpp
     DEPS kestrel::visualmesh)
+
+kestrel_add_bench(visualmesh
+    SOURCES bench/visualmesh_bench.cpp bench/FmaPeakAvx2.cpp bench/FmaPeakAvx512.cpp
+    DEPS kestrel::visualmesh)
+set_source_files_properties(bench/FmaPeakAvx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+set_source_files_properties(bench/FmaPeakAvx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mfma")
+
+# the command-line tool: image + lens + pose + model -> PNG of the classified mesh points
+find_package(PNG REQUIRED)
+add_library(kestrel_visualmesh_drawtool STATIC tool/DrawTool.cpp)
+target_include_directories(kestrel_visualmesh_drawtool PUBLIC tool)
+target_link_libraries(kestrel_visualmesh_drawtool PUBLIC kestrel::visualmesh PRIVATE PNG::PNG yaml-cpp)
+kestrel_defaults(kestrel_visualmesh_drawtool)
+kestrel_add_tool(visualmesh_draw SOURCES tool/visualmesh_draw.cpp DEPS kestrel_visualmesh_drawtool)
+kestrel_add_test(visualmesh_drawtool SOURCES tests/DrawTool_test.cpp DEPS kestrel_visualmesh_drawtool)

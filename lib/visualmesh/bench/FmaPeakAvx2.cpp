@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+// compiled with -mavx2 -mfma; called only after a CPU check
+#include <chrono>
+
+#include <immintrin.h>
+
+#include "FmaPeak.hpp"
+
+namespace kestrel::visualmesh::bench {
+
+    double fma_peak_avx2(double seconds) {
+        // 12 independent chains hide the FMA latency on two pipes
+        __m256 acc[12];
+        for (int k = 0; k < 12; ++k) {
+            acc[k] = _mm256_set1_ps(1.0F + 0.01F * k);
+        }
+        const __m256 b   = _mm256_set1_ps(0.9999999F);
+        const __m256 c   = _mm256_set1_ps(1e-7F);
+        const auto start = std::chrono::steady_clock::now();
+        double elapsed   = 0.0;
+        long long fmas   = 0;
+        while (elapsed < seconds) {
+            for (int i = 0; i < 100000; ++i) {
+                for (int k = 0; k < 12; ++k) {
+                    acc[k] = _mm256_fmadd_ps(acc[k], b, c);
+                }
+            }
+            fmas += 100000LL * 12;
+            elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        }
+        __m256 sum = acc[0];
+        for (int k = 1; k < 12; ++k) {
+            sum = _mm256_add_ps(sum, acc[k]);
+        }
+        volatile float sink = _mm256_cvtss_f32(sum);
+        static_cast<void>(sink);
+        return 2.0 * 8.0 * static_cast<double>(fmas) / elapsed * 1e-9;
+    }
+
+}  // namespace kestrel::visualmesh::bench
