@@ -111,11 +111,14 @@ namespace kestrel::visualmesh::detail {
             return V::mul(p, V::pow2(n));
         }
 
-        // the activations of one point's NV output vectors, then the store
-        template <class V, int NV>
-        void activate_store(const PackedLayer& L, typename V::type (&acc)[NV], float* out) {
+        // the activations of one point's NV output vectors, then the store; the activation is a template argument so
+        // the choice is made once per layer call, not once per point
+        template <class V, int NV, Activation A>
+        inline __attribute__((always_inline)) void activate_store(const PackedLayer& L,
+                                                                  typename V::type (&acc)[NV],
+                                                                  float* out) {
             using T = typename V::type;
-            switch (L.activation) {
+            switch (A) {
                 case Activation::IDENTITY:
                     break;
                 case Activation::RELU:
@@ -171,8 +174,8 @@ namespace kestrel::visualmesh::detail {
             }
         }
 
-        template <class V, int NV, int P>
-        void tile(const LayerCall& c, int32_t p0) {
+        template <class V, int NV, int P, Activation A>
+        inline __attribute__((always_inline)) void tile(const LayerCall& c, int32_t p0) {
             using T              = typename V::type;
             const PackedLayer& L = *c.layer;
             const int32_t C      = L.inputs;
@@ -207,18 +210,42 @@ namespace kestrel::visualmesh::detail {
                 }
             }
             for (int p = 0; p < P; ++p) {
-                activate_store<V, NV>(L, acc[p], c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
+                activate_store<V, NV, A>(L, acc[p], c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
+            }
+        }
+
+        template <class V, int NV, int P, Activation A>
+        void run_range_with(const LayerCall& c) {
+            int32_t p = c.begin;
+            for (; p + P <= c.end; p += P) {
+                tile<V, NV, P, A>(c, p);
+            }
+            for (; p < c.end; ++p) {
+                tile<V, NV, 1, A>(c, p);
             }
         }
 
         template <class V, int NV, int P>
         void run_range(const LayerCall& c) {
-            int32_t p = c.begin;
-            for (; p + P <= c.end; p += P) {
-                tile<V, NV, P>(c, p);
-            }
-            for (; p < c.end; ++p) {
-                tile<V, NV, 1>(c, p);
+            switch (c.layer->activation) {
+                case Activation::IDENTITY:
+                    run_range_with<V, NV, P, Activation::IDENTITY>(c);
+                    break;
+                case Activation::RELU:
+                    run_range_with<V, NV, P, Activation::RELU>(c);
+                    break;
+                case Activation::SELU:
+                    run_range_with<V, NV, P, Activation::SELU>(c);
+                    break;
+                case Activation::TANH:
+                    run_range_with<V, NV, P, Activation::TANH>(c);
+                    break;
+                case Activation::SIGMOID:
+                    run_range_with<V, NV, P, Activation::SIGMOID>(c);
+                    break;
+                case Activation::SOFTMAX:
+                    run_range_with<V, NV, P, Activation::SOFTMAX>(c);
+                    break;
             }
         }
 
