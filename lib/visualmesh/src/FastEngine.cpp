@@ -82,6 +82,12 @@ namespace kestrel::visualmesh {
             std::size_t capacity_ = 0;
         };
 
+        void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+            __builtin_ia32_pause();
+#endif
+        }
+
         // a barrier that spins briefly and then yields; frames are short and a sleeping wait would cost more
         class SpinBarrier {
         public:
@@ -97,6 +103,8 @@ namespace kestrel::visualmesh {
                 for (int spin = 0; generation_.load(std::memory_order_acquire) == generation; ++spin) {
                     if (spin > 4000) {
                         std::this_thread::yield();
+                    } else {
+                        cpu_relax();
                     }
                 }
             }
@@ -172,7 +180,8 @@ namespace kestrel::visualmesh {
         std::vector<std::thread> workers;
         std::mutex mutex;
         std::condition_variable wake;
-        uint64_t frame = 0;
+        uint64_t frame = 0;                     // guarded by mutex
+        std::atomic<uint64_t> frame_posted{0};  // the same counter, readable without the lock
         bool stopping  = false;
         SpinBarrier barrier;
         std::chrono::steady_clock::time_point sampled_at;
@@ -247,6 +256,10 @@ namespace kestrel::visualmesh {
         void worker(int t) {
             uint64_t seen = 0;
             for (;;) {
+                // frames often come back to back: look for the next one briefly before sleeping
+                for (int spin = 0; spin < 20000 && frame_posted.load(std::memory_order_acquire) == seen; ++spin) {
+                    cpu_relax();
+                }
                 {
                     std::unique_lock lock(mutex);
                     wake.wait(lock, [&] { return stopping || frame != seen; });
@@ -323,6 +336,7 @@ namespace kestrel::visualmesh {
                 {
                     const std::lock_guard lock(mutex);
                     ++frame;
+                    frame_posted.store(frame, std::memory_order_release);
                 }
                 wake.notify_all();
             }
