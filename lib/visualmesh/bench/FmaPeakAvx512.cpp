@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: MIT
 // compiled with -mavx512f -mfma; called only after a CPU check
-#include <chrono>
-
 #include <immintrin.h>
+#include <time.h>
 
 #include "FmaPeak.hpp"
 
@@ -14,11 +13,17 @@ namespace kestrel::visualmesh::bench {
         for (int k = 0; k < 12; ++k) {
             acc[k] = _mm512_set1_ps(1.0F + 0.01F * k);
         }
-        const __m512 b   = _mm512_set1_ps(0.9999999F);
-        const __m512 c   = _mm512_set1_ps(1e-7F);
-        const auto start = std::chrono::steady_clock::now();
-        double elapsed   = 0.0;
-        long long fmas   = 0;
+        const __m512 b = _mm512_set1_ps(0.9999999F);
+        const __m512 c = _mm512_set1_ps(1e-7F);
+        // thread CPU time, so time slices lost to other processes on a shared machine do not count
+        const auto now = [] {
+            timespec t{};
+            clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+            return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+        };
+        const double start = now();
+        double elapsed     = 0.0;
+        long long fmas     = 0;
         while (elapsed < seconds) {
             for (int i = 0; i < 100000; ++i) {
                 for (int k = 0; k < 12; ++k) {
@@ -26,7 +31,7 @@ namespace kestrel::visualmesh::bench {
                 }
             }
             fmas += 100000LL * 12;
-            elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            elapsed = now() - start;
         }
         __m512 sum = acc[0];
         for (int k = 1; k < 12; ++k) {

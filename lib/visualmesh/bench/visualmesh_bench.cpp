@@ -168,6 +168,9 @@ namespace kestrel::visualmesh {
             const ImageView image  = image_of(c);
             const double flops     = 2.0 * static_cast<double>(macs_per_point(model)) * (points.size() + 1);
             double layer_seconds   = 0.0;
+            double sample_seconds  = 0.0;
+            double best_layers     = 1e9;  // the least-disturbed frame: robust on a shared machine
+            double best_frame      = 1e9;
             std::unique_ptr<ReferenceEngine> reference;
             std::unique_ptr<FastEngine> engine;
             if (fast) {
@@ -181,7 +184,10 @@ namespace kestrel::visualmesh {
             for (auto _ : state) {
                 if (fast) {
                     benchmark::DoNotOptimize(engine->run(points, image).data());
-                    layer_seconds += engine->timing().layers;
+                    layer_seconds += engine->timing().layers_cpu;
+                    best_layers = std::min(best_layers, engine->timing().layers_cpu);
+                    best_frame  = std::min(best_frame, engine->timing().sample_cpu + engine->timing().layers_cpu);
+                    sample_seconds += engine->timing().sample_cpu;
                 } else {
                     benchmark::DoNotOptimize(reference->run(points, image).data());
                 }
@@ -197,8 +203,13 @@ namespace kestrel::visualmesh {
                 benchmark::Counter(flops * 1e-9 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
             if (fast) {
                 const double layer_gflops = flops * 1e-9 * static_cast<double>(state.iterations()) / layer_seconds;
-                state.counters["layer_GFLOP/s"] = layer_gflops;
-                state.counters["peak_frac"]     = layer_gflops / (setup().peak_gflops * threads);
+                state.counters["layer_GFLOP/s"]  = layer_gflops;
+                state.counters["peak_frac"]      = layer_gflops / (setup().peak_gflops * threads);
+                state.counters["sample_cpu_ms"]  = sample_seconds * 1e3 / static_cast<double>(state.iterations());
+                state.counters["best_layers_ms"] = best_layers * 1e3;
+                state.counters["best_peak_frac"] = flops * 1e-9 / best_layers / (setup().peak_gflops * threads);
+                state.counters["best_fps"]       = 1.0 / best_frame;
+                state.counters["layers_cpu_ms"]  = layer_seconds * 1e3 / static_cast<double>(state.iterations());
             }
             state.counters["peak_GFLOP/s"] = setup().peak_gflops;
             results()[name]                = static_cast<double>(state.iterations()) / seconds;

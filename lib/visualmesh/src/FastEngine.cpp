@@ -12,6 +12,8 @@
 #include <thread>
 #include <vector>
 
+#include <time.h>
+
 #include "EngineInput.hpp"
 #include "FastKernels.hpp"
 #include "kestrel/visualmesh/ReferenceEngine.hpp"
@@ -46,6 +48,13 @@ namespace kestrel::visualmesh {
 
     namespace {
 
+        // CPU time of the calling thread (s)
+        double thread_cpu_seconds() {
+            timespec t{};
+            clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+            return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+        }
+
         using detail::LayerCall;
         using detail::PackedLayer;
         using LayerKernel = void (*)(const LayerCall&);
@@ -63,14 +72,14 @@ namespace kestrel::visualmesh {
             AlignedBuffer()                                = default;
             AlignedBuffer(const AlignedBuffer&)            = delete;
             AlignedBuffer& operator=(const AlignedBuffer&) = delete;
-            ~AlignedBuffer() { ::operator delete(data_, std::align_val_t{64}); }
+            ~AlignedBuffer() { ::operator delete (data_, std::align_val_t{64}); }
 
             float* reserve(std::size_t count) {
                 if (count > capacity_) {
-                    ::operator delete(data_, std::align_val_t{64});
+                    ::operator delete (data_, std::align_val_t{64});
                     data_                   = nullptr;
                     const std::size_t bytes = (count * sizeof(float) + 63) / 64 * 64;
-                    data_                   = static_cast<float*>(::operator new(bytes, std::align_val_t{64}));
+                    data_                   = static_cast<float*>(::operator new (bytes, std::align_val_t{64}));
                     capacity_               = bytes / sizeof(float);
                 }
                 return data_;
@@ -182,9 +191,10 @@ namespace kestrel::visualmesh {
         std::condition_variable wake;
         uint64_t frame = 0;                     // guarded by mutex
         std::atomic<uint64_t> frame_posted{0};  // the same counter, readable without the lock
-        bool stopping  = false;
+        bool stopping = false;
         SpinBarrier barrier;
         std::chrono::steady_clock::time_point sampled_at;
+        double sampled_at_cpu = 0.0;
 
         Impl(const Model& m, const FastEngineOptions& options)
             : model(m), isa(options.isa.value_or(best_isa())), thread_count(options.threads), barrier(options.threads) {
@@ -287,7 +297,8 @@ namespace kestrel::visualmesh {
                 barrier.arrive_and_wait();
             }
             if (t == 0) {
-                sampled_at = std::chrono::steady_clock::now();
+                sampled_at     = std::chrono::steady_clock::now();
+                sampled_at_cpu = thread_cpu_seconds();
             }
             // layers, ping-ponging between the two feature buffers
             for (std::size_t l = 0; l < layers.size(); ++l) {
@@ -322,10 +333,11 @@ namespace kestrel::visualmesh {
 
         std::span<const float> run(const OnScreen& p, const ImageView& im) {
             detail::check_frame("FastEngine", model, p, im);
-            const auto start = std::chrono::steady_clock::now();
-            points           = &p;
-            image            = &im;
-            rows_total       = p.size() + 1;
+            const auto start       = std::chrono::steady_clock::now();
+            const double start_cpu = thread_cpu_seconds();
+            points                 = &p;
+            image                  = &im;
+            rows_total             = p.size() + 1;
             // buffers grow to the largest frame seen and stay
             const int32_t widest = *std::max_element(strides.begin(), strides.end());
             const auto rows      = static_cast<std::size_t>(round_up(rows_total, ALIGN_FLOATS));
@@ -341,10 +353,13 @@ namespace kestrel::visualmesh {
                 wake.notify_all();
             }
             work(0);
-            const auto done = std::chrono::steady_clock::now();
-            timing.sample   = std::chrono::duration<double>(sampled_at - start).count();
-            timing.layers   = std::chrono::duration<double>(done - sampled_at).count();
-            timing.total    = std::chrono::duration<double>(done - start).count();
+            const auto done       = std::chrono::steady_clock::now();
+            timing.sample         = std::chrono::duration<double>(sampled_at - start).count();
+            timing.layers         = std::chrono::duration<double>(done - sampled_at).count();
+            timing.total          = std::chrono::duration<double>(done - start).count();
+            const double done_cpu = thread_cpu_seconds();
+            timing.sample_cpu     = sampled_at_cpu - start_cpu;
+            timing.layers_cpu     = done_cpu - sampled_at_cpu;
             return {scores.data(), scores.size()};
         }
     };

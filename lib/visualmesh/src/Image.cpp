@@ -139,30 +139,101 @@ namespace kestrel::visualmesh {
         return {};
     }
 
+    namespace {
+
+        // bilinear weights and the four pixel corners around (x, y), border replicated
+        struct Corners {
+            int x0, y0, x1, y1;
+            float fx, fy;
+        };
+
+        Corners corners(const ImageView& image, float x, float y) {
+            const float u = std::clamp(x - 0.5F, 0.0F, static_cast<float>(image.width - 1));
+            const float v = std::clamp(y - 0.5F, 0.0F, static_cast<float>(image.height - 1));
+            Corners c{};
+            c.x0 = static_cast<int>(u);
+            c.y0 = static_cast<int>(v);
+            c.x1 = std::min(c.x0 + 1, image.width - 1);
+            c.y1 = std::min(c.y0 + 1, image.height - 1);
+            c.fx = u - static_cast<float>(c.x0);
+            c.fy = v - static_cast<float>(c.y0);
+            return c;
+        }
+
+        std::array<float, 3> blend(const std::array<float, 3>& a,
+                                   const std::array<float, 3>& b,
+                                   const std::array<float, 3>& c,
+                                   const std::array<float, 3>& d,
+                                   float fx,
+                                   float fy) {
+            std::array<float, 3> out{};
+            for (int k = 0; k < 3; ++k) {
+                const float top    = a[k] + fx * (b[k] - a[k]);
+                const float bottom = c[k] + fx * (d[k] - c[k]);
+                out[k]             = top + fy * (bottom - top);
+            }
+            return out;
+        }
+
+        // interleaved 8-bit formats: the channel order and pixel size are compile-time, so the four corner reads
+        // are plain loads
+        template <int BPP, int R, int G, int B>
+        void sample_interleaved(const ImageView& image,
+                                std::span<const std::array<float, 2>> pixels,
+                                float* out,
+                                int out_stride) {
+            const std::ptrdiff_t row = image.row_bytes();
+            for (std::size_t i = 0; i < pixels.size(); ++i) {
+                const Corners c  = corners(image, pixels[i][0], pixels[i][1]);
+                const uint8_t* a = image.data + c.y0 * row + c.x0 * BPP;
+                const uint8_t* b = image.data + c.y0 * row + c.x1 * BPP;
+                const uint8_t* d = image.data + c.y1 * row + c.x0 * BPP;
+                const uint8_t* e = image.data + c.y1 * row + c.x1 * BPP;
+                const auto rgb   = [](const uint8_t* p) {
+                    return std::array<float, 3>{p[R] * INV_255, p[G] * INV_255, p[B] * INV_255};
+                };
+                const auto v = blend(rgb(a), rgb(b), rgb(d), rgb(e), c.fx, c.fy);
+                float* o     = out + i * static_cast<std::size_t>(out_stride);
+                o[0]         = v[0];
+                o[1]         = v[1];
+                o[2]         = v[2];
+            }
+        }
+
+    }  // namespace
+
     std::array<float, 3> sample_rgb(const ImageView& image, float x, float y) {
         // bilinear between the four pixel centres around (x, y), replicating the border
-        const float u  = std::clamp(x - 0.5F, 0.0F, static_cast<float>(image.width - 1));
-        const float v  = std::clamp(y - 0.5F, 0.0F, static_cast<float>(image.height - 1));
-        const int x0   = static_cast<int>(u);
-        const int y0   = static_cast<int>(v);
-        const int x1   = std::min(x0 + 1, image.width - 1);
-        const int y1   = std::min(y0 + 1, image.height - 1);
-        const float fx = u - static_cast<float>(x0);
-        const float fy = v - static_cast<float>(y0);
-        const auto a   = pixel_rgb(image, x0, y0);
-        const auto b   = pixel_rgb(image, x1, y0);
-        const auto c   = pixel_rgb(image, x0, y1);
-        const auto d   = pixel_rgb(image, x1, y1);
-        std::array<float, 3> out{};
-        for (int k = 0; k < 3; ++k) {
-            const float top    = a[k] + fx * (b[k] - a[k]);
-            const float bottom = c[k] + fx * (d[k] - c[k]);
-            out[k]             = top + fy * (bottom - top);
-        }
-        return out;
+        const Corners c = corners(image, x, y);
+        return blend(pixel_rgb(image, c.x0, c.y0),
+                     pixel_rgb(image, c.x1, c.y0),
+                     pixel_rgb(image, c.x0, c.y1),
+                     pixel_rgb(image, c.x1, c.y1),
+                     c.fx,
+                     c.fy);
     }
 
     void sample_rgb(const ImageView& image, std::span<const std::array<float, 2>> pixels, float* out, int out_stride) {
+        switch (image.format) {
+            case PixelFormat::RGB:
+                sample_interleaved<3, 0, 1, 2>(image, pixels, out, out_stride);
+                return;
+            case PixelFormat::RGBA:
+                sample_interleaved<4, 0, 1, 2>(image, pixels, out, out_stride);
+                return;
+            case PixelFormat::BGR:
+                sample_interleaved<3, 2, 1, 0>(image, pixels, out, out_stride);
+                return;
+            case PixelFormat::BGRA:
+                sample_interleaved<4, 2, 1, 0>(image, pixels, out, out_stride);
+                return;
+            case PixelFormat::GREY:
+                sample_interleaved<1, 0, 0, 0>(image, pixels, out, out_stride);
+                return;
+            default:
+                break;
+        }
+        // Bayer: demosaic each corner
         for (std::size_t i = 0; i < pixels.size(); ++i) {
             const auto rgb = sample_rgb(image, pixels[i][0], pixels[i][1]);
             float* row     = out + i * static_cast<std::size_t>(out_stride);

@@ -27,7 +27,12 @@ namespace kestrel::visualmesh::detail {
         }
         switch (up / Y8::WIDTH) {
             case 1:
-                run_range<Y8, 1, 16>(c);
+                // two points per zmm; the pair kernel needs adjacent output rows and at most 16 inputs
+                if (c.out_stride == 8 && c.layer->inputs <= 16) {
+                    run_pairs<8>(c);
+                } else {
+                    run_range<Y8, 1, 16>(c);
+                }
                 break;
             case 3:
                 run_range<Y8, 3, 6>(c);

@@ -78,6 +78,33 @@ namespace kestrel::visualmesh {
             }
         }
 
+        TEST(Image, BatchSamplerEqualsPointSamplerInEveryFormat) {
+            std::mt19937 rng(8);
+            std::uniform_int_distribution<int> byte(0, 255);
+            std::uniform_real_distribution<float> ux(-2.0F, 35.0F);
+            std::vector<std::array<float, 2>> where(500);
+            for (auto& w : where) {
+                w = {ux(rng), ux(rng) * 0.7F};
+            }
+            for (PixelFormat f : ALL) {
+                const auto data = encode(f, 33, 23, [&](int, int) {
+                    return std::array<uint8_t, 3>{static_cast<uint8_t>(byte(rng)),
+                                                  static_cast<uint8_t>(byte(rng)),
+                                                  static_cast<uint8_t>(byte(rng))};
+                });
+                const ImageView im{data.data(), 33, 23, 0, f};
+                std::vector<float> out(where.size() * 4, 7.0F);
+                sample_rgb(im, where, out.data(), 4);
+                for (std::size_t i = 0; i < where.size(); ++i) {
+                    const auto one = sample_rgb(im, where[i][0], where[i][1]);
+                    for (int c = 0; c < 3; ++c) {
+                        ASSERT_EQ(out[i * 4 + c], one[c]) << to_string(f);
+                    }
+                    ASSERT_EQ(out[i * 4 + 3], 7.0F);  // the padding float is left alone
+                }
+            }
+        }
+
         TEST(Image, BilinearSamplingBetweenPixelCentres) {
             // red = 2x, green = 3y, blue = 100: pixel (i, j) has its centre at (i + 0.5, j + 0.5)
             const auto data = encode(PixelFormat::RGB, 40, 30, [](int x, int y) {

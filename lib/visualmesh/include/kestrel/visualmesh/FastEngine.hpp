@@ -39,11 +39,14 @@ namespace kestrel::visualmesh {
         std::optional<Isa> isa;  ///< force an instruction set; default best_isa()
     };
 
-    /// Wall-clock split of the last frame (s).
+    /// Split of the last frame (s): wall clock, and CPU time of the calling thread (which does not count time
+    /// slices lost to other processes on a busy machine).
     struct EngineTiming {
-        double sample = 0.0;  ///< image sampling
-        double layers = 0.0;  ///< all layers (gather + dense + activation)
-        double total  = 0.0;
+        double sample     = 0.0;  ///< image sampling, wall clock
+        double layers     = 0.0;  ///< all layers (gather + dense + activation), wall clock
+        double total      = 0.0;  ///< wall clock
+        double sample_cpu = 0.0;  ///< image sampling, calling thread's CPU time
+        double layers_cpu = 0.0;  ///< all layers, calling thread's CPU time
     };
 
     class FastEngine {
