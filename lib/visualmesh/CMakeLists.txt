@@ -33,3 +33,4 @@ target_link_libraries(kestrel_visualmesh_drawtool PUBLIC kestrel::visualmesh PRI
 kestrel_defaults(kestrel_visualmesh_drawtool)
 kestrel_add_tool(visualmesh_draw SOURCES tool/visualmesh_draw.cpp DEPS kestrel_visualmesh_drawtool)
 kestrel_add_test(visualmesh_drawtool SOURCES tests/DrawTool_test.cpp DEPS kestrel_visualmesh_drawtool)
+kestrel_add_test(visualmesh_slow SOURCES tests/Lookup_slow_test.cpp DEPS kestrel::visualmesh LABELS slow TIMEOUT 900)

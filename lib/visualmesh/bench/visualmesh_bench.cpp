@@ -90,9 +90,12 @@ namespace kestrel::visualmesh {
                     }
                 }
                 // this core's FMA peak, with the widest vectors it has
-                peak_gflops = bench::fma_peak_avx2(0.3);
-                if (isa_supported(Isa::AVX512)) {
-                    peak_gflops = std::max(peak_gflops, bench::fma_peak_avx512(0.3));
+                // the best of 20 short runs, so time slices lost to other processes do not lower it
+                for (int run = 0; run < 20; ++run) {
+                    peak_gflops = std::max(peak_gflops, bench::fma_peak_avx2(0.02));
+                    if (isa_supported(Isa::AVX512)) {
+                        peak_gflops = std::max(peak_gflops, bench::fma_peak_avx512(0.02));
+                    }
                 }
             }
         };
@@ -103,9 +106,21 @@ namespace kestrel::visualmesh {
         }
 
         // frames per second of each configuration, for the ratios printed at the end
-        std::map<std::string, double>& results() {
-            static std::map<std::string, double> r;
+        struct Result {
+            double wall_fps = 0.0;  // frames per wall-clock second
+            double cpu_ms   = 0.0;  // calling thread's CPU time per frame
+            double best_ms  = 0.0;  // the fastest single frame, wall clock
+        };
+
+        std::map<std::string, Result>& results() {
+            static std::map<std::string, Result> r;
             return r;
+        }
+
+        double thread_cpu_seconds() {
+            timespec t{};
+            clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+            return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
         }
 
         ImageView image_of(int c) {
@@ -171,6 +186,7 @@ namespace kestrel::visualmesh {
             double sample_seconds  = 0.0;
             double best_layers     = 1e9;  // the least-disturbed frame: robust on a shared machine
             double best_frame      = 1e9;
+            double best_wall       = 1e9;
             std::unique_ptr<ReferenceEngine> reference;
             std::unique_ptr<FastEngine> engine;
             if (fast) {
@@ -180,16 +196,22 @@ namespace kestrel::visualmesh {
                 reference = std::make_unique<ReferenceEngine>(model);
                 reference->run(points, image);
             }
-            const auto start = std::chrono::steady_clock::now();
+            const auto start       = std::chrono::steady_clock::now();
+            const double start_cpu = thread_cpu_seconds();
+            double best_any        = 1e9;
             for (auto _ : state) {
                 if (fast) {
                     benchmark::DoNotOptimize(engine->run(points, image).data());
                     layer_seconds += engine->timing().layers_cpu;
                     best_layers = std::min(best_layers, engine->timing().layers_cpu);
                     best_frame  = std::min(best_frame, engine->timing().sample_cpu + engine->timing().layers_cpu);
+                    best_wall   = std::min(best_wall, engine->timing().total);
                     sample_seconds += engine->timing().sample_cpu;
                 } else {
+                    const auto t0 = std::chrono::steady_clock::now();
                     benchmark::DoNotOptimize(reference->run(points, image).data());
+                    best_any = std::min(best_any,
+                                        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
                 }
             }
             const double seconds   = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -209,10 +231,13 @@ namespace kestrel::visualmesh {
                 state.counters["best_layers_ms"] = best_layers * 1e3;
                 state.counters["best_peak_frac"] = flops * 1e-9 / best_layers / (setup().peak_gflops * threads);
                 state.counters["best_fps"]       = 1.0 / best_frame;
+                state.counters["best_wall_fps"]  = 1.0 / best_wall;
                 state.counters["layers_cpu_ms"]  = layer_seconds * 1e3 / static_cast<double>(state.iterations());
             }
             state.counters["peak_GFLOP/s"] = setup().peak_gflops;
-            results()[name]                = static_cast<double>(state.iterations()) / seconds;
+            const double cpu_seconds       = thread_cpu_seconds() - start_cpu;
+            const auto frames              = static_cast<double>(state.iterations());
+            results()[name] = Result{frames / seconds, cpu_seconds * 1e3 / frames, (fast ? best_wall : best_any) * 1e3};
         }
 
         void inference_args(benchmark::internal::Benchmark* b) {
@@ -253,25 +278,40 @@ int main(int argc, char** argv) {
                 kestrel::visualmesh::to_string(kestrel::visualmesh::best_isa()));
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
-    // fast engine against the reference engine measured in the same run
+    // fast engine against the reference engine measured in the same run: wall clock, the calling thread's CPU time
+    // per frame (robust when other processes share the cores), and the fastest single frame
     const std::string best = kestrel::visualmesh::to_string(kestrel::visualmesh::best_isa());
+    std::printf("\n%-30s %-22s %10s %10s %10s %9s %9s\n",
+                "camera/network",
+                "engine",
+                "wall fps",
+                "cpu ms",
+                "best ms",
+                "x ref cpu",
+                "x ref best");
     for (const char* cam : {"rect640x480", "equisolid1280x1024"}) {
         for (const char* net : {" nubots13", " narrow9"}) {
             const std::string base = std::string(cam) + net;
             const auto& r          = kestrel::visualmesh::results();
             const auto ref         = r.find(base + " reference threads=1");
-            const auto one         = r.find(base + " fast-" + best + " threads=1");
-            const auto two         = r.find(base + " fast-" + best + " threads=2");
-            if (ref == r.end() || one == r.end() || two == r.end()) {
+            if (ref == r.end()) {
                 continue;
             }
-            std::printf("%-32s reference %8.1f fps | fast 1 thread %8.1f fps (%5.1fx) | 2 threads %8.1f fps (%5.1fx)\n",
-                        base.c_str(),
-                        ref->second,
-                        one->second,
-                        one->second / ref->second,
-                        two->second,
-                        two->second / ref->second);
+            for (const std::string& engine :
+                 {std::string("reference threads=1"), "fast-" + best + " threads=1", "fast-" + best + " threads=2"}) {
+                const auto it = r.find(base + " " + engine);
+                if (it == r.end()) {
+                    continue;
+                }
+                std::printf("%-30s %-22s %10.1f %10.3f %10.3f %9.1f %9.1f\n",
+                            base.c_str(),
+                            engine.c_str(),
+                            it->second.wall_fps,
+                            it->second.cpu_ms,
+                            it->second.best_ms,
+                            ref->second.cpu_ms / it->second.cpu_ms,
+                            ref->second.best_ms / it->second.best_ms);
+            }
         }
     }
     return 0;

@@ -174,6 +174,29 @@ namespace kestrel::visualmesh {
             EXPECT_LT(lookup.stats().nodes_visited, 10);
         }
 
+        TEST(Lookup, TreeWasteGrowsSubLinearlyWithMeshSize) {
+            // the same camera on meshes of about 8k, 31k and 123k nodes. Every on-screen ray must be projected
+            // anyway (its pixel is part of the output); the tree's waste is the rays it projects that turn out to be
+            // off screen. Those lie in a band of leaves along the image border, so they grow like the square root of
+            // the mesh size, not like the mesh
+            const Lens lens           = rectilinear_lens(640, 480, std::numbers::pi / 2);
+            const Eigen::Matrix4d Hoc = make_Hoc(0.0, 0.6, 0.0, 1.0);
+            Lookup lookup;
+            OnScreen out;
+            std::vector<double> nodes, waste;
+            for (double k : {3.0, 6.0, 12.0}) {
+                const Mesh mesh(MeshParams{BALL, 1.0, k, 15.0, MeshModel::RING6});
+                lookup.lookup(mesh, Hoc, lens, out);
+                nodes.push_back(mesh.size());
+                waste.push_back(lookup.stats().rays_projected - out.size());
+            }
+            for (int i = 1; i < 3; ++i) {
+                EXPECT_LT(waste[i] / waste[i - 1], 0.75 * nodes[i] / nodes[i - 1]) << "step " << i;
+            }
+            // and it is small next to the mesh
+            EXPECT_LT(waste.back(), 0.05 * nodes.back());
+        }
+
         TEST(Lookup, RejectsAnInvalidLens) {
             const Mesh mesh(MeshParams{BALL, 0.5, 4.0, 6.0, MeshModel::RING6});
             Lookup lookup;
