@@ -136,6 +136,7 @@ namespace kestrel::director::test {
         /// Run queued provider runs until idle (bounded so a livelock fails instead of hanging).
         void drain() {
             int guard = 0;
+            flush_inline();
             while (!queue.empty()) {
                 ASSERT_LT(++guard, 100000) << "run queue never became idle";
                 Pending r = queue.front();

@@ -1138,5 +1138,309 @@ namespace kestrel::director::test {
             expect_events(h, {"emitting parent", "A NEW_TASK", "B NEW_TASK", "advancing 100 ms", "B WAIT", "A WAIT"});
         }
 
+        TEST(DirectorSolver, watcher_removal) {
+            Harness h;
+            h.provide("Simple0", [](Ctx& c) { c.emit("Simple1", c.msg); });
+            h.provide("Simple1", [](Ctx& c) { c.emit("Simple2", c.msg); });
+            h.provide("Simple2", [](Ctx& c) { c.log(c.msg); });
+            h.provide("Simple3", [](Ctx& c) { c.emit("Simple1", c.msg); }, {}, {}, {"Simple1"});
+            h.step("emitting first task", [&] { h.emit_root("Simple0", "first task", 1); });
+            h.step("emitting watcher", [&] { h.emit_root("Simple3", "watcher task", 0); });
+            h.step("removing first task", [&] { h.remove_root("Simple0"); });
+            expect_events(
+                h, {"emitting first task", "first task", "emitting watcher", "removing first task", "watcher task"});
+        }
+
+        // shared set-up of the watcher_removal_* family: Primary -> SubTask (Needs SubSubTask) -> SubSubTask, and
+        // watchers that want SubTask
+        void watcher_family(Harness& h, bool needs) {
+            std::vector<std::string> sub_needs =
+                needs ? std::vector<std::string>{"SubSubTask"} : std::vector<std::string>{};
+            std::vector<std::string> watcher_needs =
+                needs ? std::vector<std::string>{"SubTask"} : std::vector<std::string>{};
+            h.provide("Primary", [](Ctx& c) { c.emit("SubTask", "primary task"); });
+            h.provide(
+                "SubTask", [](Ctx& c) { c.emit("SubSubTask", c.msg); }, {}, {}, sub_needs);
+            h.provide("SubSubTask", [](Ctx& c) { c.log(c.msg); });
+            h.provide(
+                "Secondary", [](Ctx& c) { c.emit("SubTask", "secondary task"); }, {}, {}, watcher_needs);
+            h.provide(
+                "Tertiary", [](Ctx& c) { c.emit("SubTask", "tertiary task"); }, {}, {}, watcher_needs);
+        }
+
+        TEST(DirectorSolver, watcher_removal_double) {
+            Harness h;
+            watcher_family(h, true);
+            h.step("emitting primary task", [&] { h.emit_root("Primary", "", 2); });
+            h.step("emitting secondary task", [&] { h.emit_root("Secondary", "", 1); });
+            h.step("emitting tertiary task", [&] { h.emit_root("Tertiary", "", 0); });
+            h.step("removing primary task", [&] { h.remove_root("Primary"); });
+            expect_events(h,
+                          {"emitting primary task",
+                           "primary task",
+                           "emitting secondary task",
+                           "emitting tertiary task",
+                           "removing primary task",
+                           "secondary task"});
+        }
+
+        TEST(DirectorSolver, watcher_removal_double_priority) {
+            Harness h;
+            watcher_family(h, true);
+            // equal priorities: the first watcher to arrive takes over
+            h.step("emitting primary task", [&] { h.emit_root("Primary"); });
+            h.step("emitting secondary task", [&] { h.emit_root("Secondary"); });
+            h.step("emitting tertiary task", [&] { h.emit_root("Tertiary"); });
+            h.step("removing primary task", [&] { h.remove_root("Primary"); });
+            expect_events(h,
+                          {"emitting primary task",
+                           "primary task",
+                           "emitting secondary task",
+                           "emitting tertiary task",
+                           "removing primary task",
+                           "secondary task"});
+        }
+
+        TEST(DirectorSolver, double_watcher_removal) {
+            Harness h;
+            watcher_family(h, false);
+            // without Needs the watchers' providers run and their SubTask requests queue
+            h.step("emitting primary task", [&] { h.emit_root("Primary"); });
+            h.step("emitting secondary task", [&] { h.emit_root("Secondary"); });
+            h.step("emitting tertiary task", [&] { h.emit_root("Tertiary"); });
+            h.step("removing primary task", [&] { h.remove_root("Primary"); });
+            expect_events(h,
+                          {"emitting primary task",
+                           "primary task",
+                           "emitting secondary task",
+                           "emitting tertiary task",
+                           "removing primary task",
+                           "secondary task"});
+        }
+
+        TEST(DirectorSolver, watcher_removal_nullptr) {
+            Harness h;
+            watcher_family(h, true);
+            h.step("emitting primary task", [&] { h.emit_root("Primary", "", 1); });
+            h.step("emitting secondary task", [&] { h.emit_root("Secondary", "", 0); });
+            h.step("removing primary task", [&] { h.remove_root("Primary"); });
+            expect_events(h,
+                          {"emitting primary task",
+                           "primary task",
+                           "emitting secondary task",
+                           "removing primary task",
+                           "secondary task"});
+        }
+
+        TEST(DirectorSolver, watcher_removal_trigger) {
+            Harness h;
+            ProviderId primary = h.provide("Primary", [](Ctx& c) {
+                if (c.reason == RunReason::NEW_TASK) {
+                    c.emit("SubTask", "primary task");
+                }
+            });
+            h.provide("SubTask", [](Ctx& c) { c.emit("SubSubTask", c.msg); }, {}, {}, {"SubSubTask"});
+            h.provide("SubSubTask", [](Ctx& c) { c.log(c.msg); });
+            h.provide("Secondary", [](Ctx& c) { c.emit("SubTask", "secondary task"); }, {}, {}, {"SubTask"});
+            h.step("emitting primary task", [&] { h.emit_root("Primary", "", 1); });
+            h.step("emitting secondary task", [&] { h.emit_root("Secondary", "", 0); });
+            // the trigger re-runs the primary provider, which emits nothing: its subtasks go and the watcher takes over
+            h.step("removing primary task", [&] { h.trigger(primary); });
+            expect_events(h,
+                          {"emitting primary task",
+                           "primary task",
+                           "emitting secondary task",
+                           "removing primary task",
+                           "secondary task"});
+        }
+
+        TEST(DirectorSolver, subtask_removal_race) {
+            Harness h;
+            h.provide("Parent", [](Ctx& c) {
+                c.emit("Subtask1");
+                c.emit("Subtask2");
+            });
+            h.provide("Subtask1", [](Ctx& c) { c.log("subtask1 executed"); });
+            h.stop("Subtask1", [](Ctx& c) {
+                c.log("subtask1 stopped");
+                c.emit("Subtask2");  // bad use: a Stop provider may not emit tasks
+            });
+            ProviderId sub2 = h.provide("Subtask2", [](Ctx& c) {
+                if (c.reason == RunReason::OTHER_TRIGGER) {
+                    c.log("subtask2 executed");
+                }
+            });
+            h.step("emitting parent task", [&] { h.emit_root("Parent"); });
+            h.step("emitting ping", [&] { h.trigger(sub2); });
+            h.step("removing parent task", [&] { h.remove_root("Parent"); });
+            h.step("emitting ping after removal", [&] { h.trigger(sub2); });
+            expect_events(h,
+                          {"emitting parent task",
+                           "subtask1 executed",
+                           "emitting ping",
+                           "subtask2 executed",
+                           "removing parent task",
+                           "subtask1 stopped",
+                           "emitting ping after removal"});
+            EXPECT_TRUE(h.logged(LogLevel::ERROR, "Start/Stop providers may not emit tasks")) << h.logs.size();
+        }
+
+        TEST(DirectorSolver, use_after_free) {
+            Harness h;
+            h.provide("TaskA", [](Ctx& c) {
+                c.log("TaskA executed - emitting subtasks");
+                c.emit("TaskB", "", 10);
+                c.emit("TaskC", "", 20);
+                c.emit("TaskA", "", 1000, true);  // a subtask of its own type can never beat its parent
+            });
+            h.provide("TaskB", [](Ctx& c) {
+                c.log("TaskB executed");
+                c.pack.tasks.push_back({c.h.type("TaskB"), nullptr, 0, false, ""});
+                c.pack.tasks.push_back({c.h.type("TaskC"), nullptr, 0, false, ""});
+            });
+            h.provide("TaskC", [](Ctx& c) { c.log("TaskC executed"); });
+            h.step("Step 1: Starting cascade", [&] { h.emit_root("TaskA", "", 50); });
+            h.step("Step 2: Force cleanup", [&] { h.remove_root("TaskA"); });
+            expect_events(h,
+                          {"Step 1: Starting cascade",
+                           "TaskA executed - emitting subtasks",
+                           "TaskC executed",
+                           "TaskB executed",
+                           "Step 2: Force cleanup"});
+            EXPECT_TRUE(h.solver.snapshot().tasks.empty());
+        }
+
+        TEST(DirectorSolver, self_intersection) {
+            Harness h;
+            h.provide("MainTask", [](Ctx& c) {
+                c.log("emitting task 1");
+                c.emit("Sub1", "1", 0, true);
+                c.log("emitting task 2");
+                c.emit("Sub2", "2", 0, true);
+            });
+            for (std::string i : {"1", "2"}) {
+                h.provide("Sub" + i,
+                          [](Ctx& c) {
+                              c.log("subtask " + c.msg + " executed");
+                              c.log("emitting dependency from subtask " + c.msg);
+                              c.emit("Dependency", c.msg);
+                          },
+                          {},
+                          {},
+                          {"Dependency"});
+            }
+            h.provide("Dependency", [](Ctx& c) { c.log("dependency from subtask " + c.msg); });
+            for (int round = 0; round < 2; ++round) {
+                h.step("emitting main task", [&] { h.emit_root("MainTask"); });
+                h.step("removing main task", [&] { h.remove_root("MainTask"); });
+            }
+            const std::vector<std::string> once = {"emitting main task",
+                                                   "emitting task 1",
+                                                   "emitting task 2",
+                                                   "subtask 1 executed",
+                                                   "emitting dependency from subtask 1",
+                                                   "dependency from subtask 1",
+                                                   "removing main task"};
+            std::vector<std::string> expected   = once;
+            expected.insert(expected.end(), once.begin(), once.end());
+            expect_events(h, expected);
+        }
+
+        TEST(DirectorSolver, past_self_intersection) {
+            Harness h;
+            h.provide("MainTask", [](Ctx& c) {
+                c.log("running main task");
+                c.emit("Sub" + c.msg);
+            });
+            for (std::string i : {"1", "2"}) {
+                h.provide("Sub" + i,
+                          [i](Ctx& c) {
+                              c.log("running subtask " + i);
+                              c.emit("CommonDependency", "subtask " + i);
+                          },
+                          {},
+                          {},
+                          {"CommonDependency"});
+            }
+            h.provide("CommonDependency", [](Ctx& c) { c.log("running common dependency from " + c.msg); });
+            h.step("requesting main task with subtask 1", [&] { h.emit_root("MainTask", "1"); });
+            h.step("requesting main task with subtask 2", [&] { h.emit_root("MainTask", "2"); });
+            expect_events(h,
+                          {
+                              "requesting main task with subtask 1",
+                              "running main task",
+                              "running subtask 1",
+                              "running common dependency from subtask 1",
+                              "requesting main task with subtask 2",
+                              "running main task",
+                              "running subtask 2",
+                              "running common dependency from subtask 2",
+                          });
+        }
+
+        // ---- bad use: an error message, never a crash or a stall of unrelated tasks ---------------------------------
+
+        TEST(DirectorSolver, bad_use_start_stop_with_when_is_rejected) {
+            Harness h;
+            ProviderSpec spec;
+            spec.type  = h.type("Walk");
+            spec.kind  = ProviderKind::START;
+            spec.name  = "WalkStart";
+            spec.whens = {h.when_eq("Stability", 1)};
+            try {
+                h.solver.add_provider(spec);
+                FAIL() << "a Start provider with When was accepted";
+            } catch (const std::invalid_argument& e) {
+                EXPECT_NE(std::string(e.what()).find("Start provider 'WalkStart' for Walk may not use When"),
+                          std::string::npos)
+                    << e.what();
+            }
+        }
+
+        TEST(DirectorSolver, bad_use_start_emitting_tasks_is_ignored) {
+            Harness h;
+            h.start("Walk", [](Ctx& c) {
+                c.log("walk started");
+                c.emit("LegIK");
+            });
+            h.provide("Walk", [](Ctx& c) { c.log("walk executed"); });
+            h.provide("LegIK", [](Ctx& c) { c.log("leg ik executed"); });
+            h.provide("Other", [](Ctx& c) { c.log("other executed"); });
+            h.step("emitting walk", [&] { h.emit_root("Walk"); });
+            h.step("emitting other", [&] { h.emit_root("Other"); });
+            expect_events(h, {"emitting walk", "walk started", "walk executed", "emitting other", "other executed"});
+            EXPECT_TRUE(h.logged(LogLevel::ERROR, "Start provider Walk/1 emitted tasks"));
+        }
+
+        TEST(DirectorSolver, bad_use_causing_never_reached) {
+            Harness h;
+            h.provide("Kick", [](Ctx& c) { c.log("kick"); }, {h.when_eq("Stability", 2)});
+            h.provide("Walk", [](Ctx& c) { c.log("walking"); });
+            ProviderId stopping = h.provide(
+                "Walk", [](Ctx&) {}, {}, {h.causing("Stability", 2)});  // promises Stability 2 but never emits it
+            h.provide("Look", [](Ctx& c) { c.log("look"); });
+            h.set_state("Stability", 0);
+            h.step("emitting walk", [&] { h.emit_root("Walk", "", 1); });
+            h.step("emitting kick", [&] { h.emit_root("Kick", "", 10); });
+            for (int i = 0; i < 60; ++i) {
+                h.trigger(stopping);
+            }
+            h.step("emitting look", [&] { h.emit_root("Look"); });
+            expect_events(h, {"emitting walk", "walking", "emitting kick", "emitting look", "look"});
+            EXPECT_TRUE(h.logged(LogLevel::WARN, "without reaching its Causing state"));
+            EXPECT_TRUE(h.solver.is_active(stopping));
+        }
+
+        TEST(DirectorSolver, remove_active_provider_falls_back) {
+            Harness h;
+            ProviderId first = h.provide("Task", [](Ctx& c) { c.log("first"); });
+            h.provide("Task", [](Ctx& c) { c.log("second"); });
+            h.stop("Task", [](Ctx& c) { c.log("stopped"); });
+            h.step("emitting task", [&] { h.emit_root("Task"); });
+            h.step("unbinding first", [&] { h.solver.remove_provider(first); });
+            expect_events(h, {"emitting task", "first", "unbinding first", "second"});
+            EXPECT_FALSE(h.solver.is_active(first));
+        }
+
     }  // namespace
 }  // namespace kestrel::director::test
