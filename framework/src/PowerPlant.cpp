@@ -1,0 +1,1064 @@
+// SPDX-License-Identifier: MIT
+#include "kestrel/framework/PowerPlant.hpp"
+
+#include <algorithm>
+#include <array>
+#include <condition_variable>
+#include <cstdlib>
+#include <deque>
+#include <exception>
+#include <map>
+#include <shared_mutex>
+#include <unordered_map>
+
+#include <cxxabi.h>
+
+#include "kestrel/framework/Reactor.hpp"
+
+namespace kestrel {
+
+    std::string demangle(const char* mangled) {
+        int status = 0;
+        char* name = abi::__cxa_demangle(mangled, nullptr, nullptr, &status);
+        std::string out(status == 0 && name != nullptr ? name : mangled);
+        std::free(name);  // NOLINT(cppcoreguidelines-no-malloc): the ABI allocates with malloc
+        return out;
+    }
+
+    namespace {
+        using ReactionList    = std::vector<std::shared_ptr<Reaction>>;
+        using ReactionListPtr = std::shared_ptr<const ReactionList>;
+
+        constexpr int LIFECYCLE_STARTUP  = 0;
+        constexpr int LIFECYCLE_SHUTDOWN = 1;
+        constexpr int LIFECYCLE_IDLE     = 2;
+        constexpr std::size_t BANDS      = 5;
+
+        /// queue band of a priority: >=1000, >=750, >=500, >=250, below
+        std::size_t band_of(int priority) {
+            if (priority >= priority::REALTIME) {
+                return 0;
+            }
+            if (priority >= priority::HIGH) {
+                return 1;
+            }
+            if (priority >= priority::NORMAL) {
+                return 2;
+            }
+            if (priority >= priority::LOW) {
+                return 3;
+            }
+            return 4;
+        }
+
+        /// copy-on-write helpers for reaction lists read on every emit
+        ReactionListPtr with_added(const ReactionListPtr& list, const std::shared_ptr<Reaction>& r) {
+            auto copy = list ? std::make_shared<ReactionList>(*list) : std::make_shared<ReactionList>();
+            copy->push_back(r);
+            return copy;
+        }
+        ReactionListPtr with_removed(const ReactionListPtr& list, const Reaction* r) {
+            if (!list) {
+                return list;
+            }
+            auto copy = std::make_shared<ReactionList>();
+            for (const auto& each : *list) {
+                if (each.get() != r) {
+                    copy->push_back(each);
+                }
+            }
+            return copy;
+        }
+
+        thread_local Task* current_task    = nullptr;
+        thread_local int exception_logging = 0;
+    }  // namespace
+
+    Task* Task::current() {
+        return current_task;
+    }
+
+    Task::~Task() {
+        if (counted_ && reaction) {
+            reaction->active_.fetch_sub(1, std::memory_order_acq_rel);
+        }
+    }
+
+    struct PowerPlant::Impl {
+        explicit Impl(PowerPlant& plant) : plant(plant) {}
+
+        struct TypeEntry {
+            mutable std::mutex mutex;
+            std::shared_ptr<const void> latest;
+            ReactionListPtr reactions;
+        };
+        struct Timer {
+            std::weak_ptr<Reaction> reaction;  ///< Every timers
+            Clock::duration period{};
+            std::optional<Emission> delayed;  ///< delay emits
+        };
+        using TimerKey = std::pair<Clock::time_point, std::uint64_t>;
+        enum class State { INIT, RUNNING, STOPPING, STOPPED };
+        struct Extension {
+            TypeKey key;
+            std::shared_ptr<void> object;
+            std::function<void()> stop;
+        };
+
+        PowerPlant& plant;
+
+        // data store and type bindings
+        mutable std::shared_mutex types_mutex;
+        std::unordered_map<TypeKey, std::unique_ptr<TypeEntry>> types;
+
+        // lifecycle reactions
+        mutable std::mutex lists_mutex;
+        std::array<ReactionListPtr, 3> lifecycle;
+
+        std::vector<std::unique_ptr<Reactor>> reactors;
+        mutable std::recursive_mutex extensions_mutex;
+        std::vector<Extension> extensions;
+
+        std::atomic<std::uint64_t> next_task{1};
+        std::atomic<std::uint64_t> next_reaction{1};
+
+        // scheduler: everything below is guarded by `mutex`
+        std::mutex mutex;
+        std::condition_variable work_cv;
+        std::condition_variable main_cv;
+        std::condition_variable timer_cv;
+        std::array<std::deque<std::unique_ptr<Task>>, BANDS> pool;
+        std::array<std::deque<std::unique_ptr<Task>>, BANDS> main;
+        std::size_t queued = 0;
+        std::unordered_map<TypeKey, int> groups_held;
+        int running          = 0;
+        int sleepers         = 0;
+        int pending_delays   = 0;
+        bool work_since_idle = true;
+        bool stop_requested  = false;
+        bool force_requested = false;
+        bool draining        = false;
+        State state          = State::INIT;
+        std::vector<Emission> initialize_queue;
+        std::map<TimerKey, Timer> timers;
+        std::uint64_t timer_seq = 0;
+        std::vector<std::pair<std::weak_ptr<Reaction>, Clock::duration>> unarmed_every;
+
+        TypeEntry* find(TypeKey type) const {
+            const std::shared_lock lock(types_mutex);
+            auto it = types.find(type);
+            return it == types.end() ? nullptr : it->second.get();
+        }
+        TypeEntry& entry(TypeKey type) {
+            if (TypeEntry* e = find(type)) {
+                return *e;
+            }
+            const std::unique_lock lock(types_mutex);
+            auto& slot = types[type];
+            if (!slot) {
+                slot = std::make_unique<TypeEntry>();
+            }
+            return *slot;
+        }
+
+        ReactionListPtr lifecycle_list(int which) const {
+            const std::lock_guard lock(lists_mutex);
+            return lifecycle.at(static_cast<std::size_t>(which));
+        }
+
+        // ---- task creation ----------------------------------------------------------------------------------
+
+        /// the checks NUClear does on the emitting thread: enabled, Buffer, precondition, get
+        bool prepare(Task& task, const std::shared_ptr<Reaction>& r, const Emission* emission) {
+            if (!r->bound() || !r->enabled()) {
+                return false;
+            }
+            if (r->buffer_ != std::numeric_limits<std::size_t>::max()) {
+                if (static_cast<std::size_t>(r->active_.fetch_add(1, std::memory_order_acq_rel)) >= r->buffer_) {
+                    r->active_.fetch_sub(1, std::memory_order_acq_rel);
+                    r->stats_.blocked.fetch_add(1, std::memory_order_relaxed);
+                    return false;
+                }
+            } else {
+                r->active_.fetch_add(1, std::memory_order_acq_rel);
+            }
+            task.reaction = r;
+            task.counted_ = true;
+            const TaskContext ctx(plant, *r, emission);
+            if (r->precondition_ && !r->precondition_(ctx)) {
+                return false;
+            }
+            task.body = r->generate_(ctx);
+            if (!task.body) {
+                r->stats_.missing_data.fetch_add(1, std::memory_order_relaxed);
+                return false;
+            }
+            task.id       = next_task.fetch_add(1, std::memory_order_relaxed);
+            task.cause    = current_task != nullptr ? current_task->id : 0;
+            task.priority = r->priority_;
+            task.created  = plant.clock_.now();
+            r->stats_.created.fetch_add(1, std::memory_order_relaxed);
+            return true;
+        }
+
+        std::unique_ptr<Task> make_task(const std::shared_ptr<Reaction>& r, const Emission* emission) {
+            auto task = std::make_unique<Task>();
+            if (!prepare(*task, r, emission)) {
+                return nullptr;
+            }
+            return task;
+        }
+
+        /// queue a task; refused (false) once shutdown began, except Shutdown's own tasks
+        bool enqueue(std::unique_ptr<Task> task) {
+            std::unique_ptr<Task> refused;
+            {
+                const std::lock_guard lock(mutex);
+                if ((state == State::STOPPING || state == State::STOPPED) && !task->shutdown_) {
+                    refused = std::move(task);
+                } else {
+                    const bool on_main = task->reaction->main_thread_ && plant.options_.mode == Mode::THREADED;
+                    auto& queues       = on_main ? main : pool;
+                    queues.at(band_of(task->priority)).push_back(std::move(task));
+                    ++queued;
+                    if (on_main) {
+                        main_cv.notify_one();
+                    } else if (sleepers > 0) {
+                        work_cv.notify_one();
+                    }
+                }
+            }
+            return refused == nullptr;
+        }
+
+        // ---- running ----------------------------------------------------------------------------------------
+
+        void run_task(Task& task) {
+            Task* const previous = current_task;
+            current_task         = &task;
+            Reaction& r          = *task.reaction;
+            const bool stats     = plant.options_.statistics;
+            const auto t0        = stats ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+            // a callback that throws is logged with its reactor's name and the plant keeps running
+            try {
+                if (r.bound()) {
+                    task.body(task);
+                }
+            } catch (const std::exception& e) {
+                r.stats_.exceptions.fetch_add(1, std::memory_order_relaxed);
+                log_exception(r, e.what());
+            } catch (...) {
+                r.stats_.exceptions.fetch_add(1, std::memory_order_relaxed);
+                log_exception(r, "unknown exception");
+            }
+            if (stats) {
+                const auto ns = static_cast<std::uint64_t>(
+                    std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0)
+                        .count());
+                r.stats_.total_ns.fetch_add(ns, std::memory_order_relaxed);
+                std::uint64_t seen = r.stats_.max_ns.load(std::memory_order_relaxed);
+                while (ns > seen && !r.stats_.max_ns.compare_exchange_weak(seen, ns, std::memory_order_relaxed)) {
+                }
+            }
+            r.stats_.runs.fetch_add(1, std::memory_order_relaxed);
+            current_task = previous;
+        }
+
+        void log_exception(const Reaction& r, const char* what) {
+            // a throwing log handler must not recurse forever
+            if (exception_logging > 0) {
+                return;
+            }
+            ++exception_logging;
+            try {
+                plant.emit_log(ERROR, ERROR, r.reactor_name(), "exception in reaction '" + r.label() + "': " + what);
+            } catch (...) {
+            }
+            --exception_logging;
+        }
+
+        bool groups_free(const Task& task) const {
+            for (const auto& [key, concurrency] : task.reaction->groups_) {
+                auto it = groups_held.find(key);
+                if (it != groups_held.end() && it->second >= concurrency) {
+                    return false;
+                }
+            }
+            return true;
+        }
+
+        /// highest band first, FIFO within a band, skipping tasks whose groups are full (they wait in place)
+        std::unique_ptr<Task> pop(std::array<std::deque<std::unique_ptr<Task>>, BANDS>& queues, bool use_groups) {
+            for (auto& queue : queues) {
+                for (auto it = queue.begin(); it != queue.end(); ++it) {
+                    if (use_groups && !groups_free(**it)) {
+                        continue;
+                    }
+                    std::unique_ptr<Task> task = std::move(*it);
+                    queue.erase(it);
+                    --queued;
+                    ++running;
+                    for (const auto& [key, concurrency] : task->reaction->groups_) {
+                        ++groups_held[key];
+                    }
+                    if (!task->idle_) {
+                        work_since_idle = true;
+                    }
+                    return task;
+                }
+            }
+            return nullptr;
+        }
+
+        /// after a task ran (lock held): release its groups; true when the plant just became idle
+        bool finish(const Task& task) {
+            --running;
+            if (!task.reaction->groups_.empty()) {
+                for (const auto& [key, concurrency] : task.reaction->groups_) {
+                    --groups_held[key];
+                }
+                work_cv.notify_all();
+                main_cv.notify_all();
+            }
+            if (state == State::STOPPING) {
+                work_cv.notify_all();
+                main_cv.notify_all();
+            }
+            return idle_due();
+        }
+
+        /// idle = nothing queued or running and no delay emit pending, after some work (lock held)
+        bool idle_due() {
+            if (state == State::RUNNING && work_since_idle && queued == 0 && running == 0 && pending_delays == 0) {
+                work_since_idle = false;
+                return true;
+            }
+            return false;
+        }
+
+        void fire_idle() {
+            if (auto list = lifecycle_list(LIFECYCLE_IDLE)) {
+                for (const auto& r : *list) {
+                    if (auto task = make_task(r, nullptr)) {
+                        task->idle_ = true;
+                        enqueue(std::move(task));
+                    }
+                }
+            }
+        }
+
+        void worker_loop() {
+            std::unique_lock lock(mutex);
+            while (true) {
+                if (auto task = pop(pool, true)) {
+                    lock.unlock();
+                    run_task(*task);
+                    lock.lock();
+                    const bool idle = finish(*task);
+                    // destroy the task (and its data) outside the lock
+                    lock.unlock();
+                    task.reset();
+                    if (idle) {
+                        fire_idle();
+                    }
+                    lock.lock();
+                    continue;
+                }
+                if (state == State::STOPPING &&
+                    std::all_of(pool.begin(), pool.end(), [](const auto& q) { return q.empty(); })) {
+                    main_cv.notify_all();
+                    return;
+                }
+                ++sleepers;
+                work_cv.wait(lock);
+                --sleepers;
+            }
+        }
+
+        void main_loop() {
+            std::unique_lock lock(mutex);
+            while (true) {
+                if (auto task = pop(main, true)) {
+                    lock.unlock();
+                    run_task(*task);
+                    lock.lock();
+                    const bool idle = finish(*task);
+                    lock.unlock();
+                    task.reset();
+                    if (idle) {
+                        fire_idle();
+                    }
+                    lock.lock();
+                    continue;
+                }
+                if (state == State::STOPPING && queued == 0 && running == 0) {
+                    return;
+                }
+                main_cv.wait(lock);
+            }
+        }
+
+        /// stepped mode: run everything queued, then Idle reactions when idle, on this thread
+        void drain() {
+            std::unique_lock lock(mutex);
+            if (draining) {
+                throw std::logic_error("PowerPlant: run_until_idle/advance_to called from inside a reaction");
+            }
+            draining = true;
+            while (true) {
+                if (auto task = pop(pool, false)) {
+                    lock.unlock();
+                    run_task(*task);
+                    lock.lock();
+                    const bool idle = finish(*task);
+                    lock.unlock();
+                    task.reset();
+                    if (idle) {
+                        fire_idle();
+                    }
+                    lock.lock();
+                    continue;
+                }
+                const bool idle = idle_due();
+                if (!idle) {
+                    break;
+                }
+                lock.unlock();
+                fire_idle();
+                lock.lock();
+            }
+            if (state == State::STOPPING && queued == 0) {
+                state = State::STOPPED;
+                timers.clear();
+            }
+            draining = false;
+        }
+
+        // ---- timers -----------------------------------------------------------------------------------------
+
+        void add_timer(Clock::time_point due, Timer timer) {
+            timers.emplace(TimerKey{due, timer_seq++}, std::move(timer));
+            timer_cv.notify_all();
+        }
+
+        /// take the first timer if it is due at or before `limit` (lock held); an Every timer is re-armed
+        std::optional<std::pair<Clock::time_point, Timer>> take_due(Clock::time_point limit) {
+            if (timers.empty() || timers.begin()->first.first > limit) {
+                return std::nullopt;
+            }
+            auto node                   = timers.extract(timers.begin());
+            const Clock::time_point due = node.key().first;
+            Timer timer                 = std::move(node.mapped());
+            if (!timer.delayed) {
+                auto r = timer.reaction.lock();
+                if (!r || !r->bound()) {
+                    return std::pair{due, Timer{}};
+                }
+                add_timer(due + timer.period, timer);
+            }
+            return std::pair{due, std::move(timer)};
+        }
+
+        /// run one due timer (lock not held)
+        void fire(Timer& timer) {
+            if (timer.delayed) {
+                plant.emit_erased(Scope::LOCAL, *timer.delayed);
+                bool idle = false;
+                {
+                    const std::lock_guard lock(mutex);
+                    --pending_delays;
+                    idle = idle_due();
+                }
+                if (idle) {
+                    fire_idle();
+                }
+            } else if (auto r = timer.reaction.lock()) {
+                if (auto task = make_task(r, nullptr)) {
+                    enqueue(std::move(task));
+                }
+            }
+        }
+
+        void timer_loop() {
+            std::unique_lock lock(mutex);
+            while (state == State::RUNNING) {
+                if (timers.empty()) {
+                    timer_cv.wait(lock);
+                    continue;
+                }
+                const auto wait = plant.clock_.real_until(timers.begin()->first.first);
+                if (!wait) {
+                    timer_cv.wait(lock);
+                    continue;
+                }
+                if (wait->count() > 0) {
+                    timer_cv.wait_for(lock, *wait);
+                    continue;
+                }
+                auto due = take_due(timers.begin()->first.first);
+                lock.unlock();
+                if (due) {
+                    fire(due->second);
+                }
+                lock.lock();
+            }
+        }
+
+        void arm_every() {
+            const auto now = plant.clock_.now();
+            for (auto& [reaction, period] : unarmed_every) {
+                add_timer(now + period, Timer{reaction, period, std::nullopt});
+            }
+            unarmed_every.clear();
+        }
+    };
+
+    // ---- PowerPlant -------------------------------------------------------------------------------------------
+
+    PowerPlant::PowerPlant(Options options)
+        : options_(options),
+          clock_(options.mode == Mode::STEPPED ? Clock::Source::SIMULATED : options.clock, options.start_time),
+          impl_(std::make_unique<Impl>(*this)) {
+        if (options_.threads < 1) {
+            throw std::invalid_argument("PowerPlant: threads must be at least 1, got " +
+                                        std::to_string(options_.threads));
+        }
+    }
+
+    PowerPlant::~PowerPlant() {
+        // services first stop their threads, then reactors go (their unbind hooks may still use services)
+        std::vector<Impl::Extension> extensions;
+        {
+            const std::lock_guard lock(impl_->extensions_mutex);
+            extensions = impl_->extensions;
+        }
+        for (auto& e : extensions) {
+            if (e.stop) {
+                e.stop();
+            }
+        }
+        while (!impl_->reactors.empty()) {
+            impl_->reactors.pop_back();
+        }
+        {
+            const std::lock_guard lock(impl_->mutex);
+            for (auto& q : impl_->pool) {
+                q.clear();
+            }
+            for (auto& q : impl_->main) {
+                q.clear();
+            }
+            impl_->timers.clear();
+        }
+        extensions.clear();
+        {
+            const std::lock_guard lock(impl_->extensions_mutex);
+            while (!impl_->extensions.empty()) {
+                impl_->extensions.pop_back();
+            }
+        }
+    }
+
+    void PowerPlant::add_reactor(std::unique_ptr<Reactor> reactor) {
+        impl_->reactors.push_back(std::move(reactor));
+    }
+
+    std::shared_ptr<Reaction> PowerPlant::make_reaction(Reactor* reactor, std::string label, std::string reactor_name) {
+        return std::make_shared<Reaction>(
+            *this, reactor, impl_->next_reaction.fetch_add(1), std::move(label), std::move(reactor_name));
+    }
+
+    void PowerPlant::start() {
+        Impl& s = *impl_;
+        {
+            const std::lock_guard lock(s.mutex);
+            if (s.state != Impl::State::INIT) {
+                throw std::logic_error("PowerPlant::start: already started");
+            }
+            s.state = Impl::State::RUNNING;
+        }
+
+        // initialize-scope emits, then Startup inline on this thread before any queued task runs
+        std::vector<Emission> initial;
+        {
+            const std::lock_guard lock(s.mutex);
+            initial.swap(s.initialize_queue);
+        }
+        for (auto& e : initial) {
+            emit_erased(Scope::LOCAL, std::move(e));
+        }
+        if (auto list = s.lifecycle_list(LIFECYCLE_STARTUP)) {
+            for (const auto& r : *list) {
+                Task task;
+                if (s.prepare(task, r, nullptr)) {
+                    s.run_task(task);
+                }
+            }
+        }
+        bool stop_now = false;
+        bool force    = false;
+        {
+            const std::lock_guard lock(s.mutex);
+            s.arm_every();
+            stop_now = s.stop_requested;
+            force    = s.force_requested;
+        }
+        if (stop_now) {
+            shutdown(force);
+        }
+
+        if (options_.mode == Mode::STEPPED) {
+            s.drain();
+            return;
+        }
+
+        // threaded: workers and the timer thread; this thread serves MainThread tasks until shutdown completes
+        clock_.set_listener([&s] {
+            const std::lock_guard lock(s.mutex);
+            s.timer_cv.notify_all();
+        });
+        std::vector<std::thread> workers;
+        workers.reserve(static_cast<std::size_t>(options_.threads));
+        for (int i = 0; i < options_.threads; ++i) {
+            workers.emplace_back([&s] { s.worker_loop(); });
+        }
+        std::thread timer([&s] { s.timer_loop(); });
+        {
+            // nothing may have happened at all: let Idle reactions see the plant idle once
+            bool idle = false;
+            {
+                const std::lock_guard lock(s.mutex);
+                idle = s.idle_due();
+            }
+            if (idle) {
+                s.fire_idle();
+            }
+        }
+        s.main_loop();
+        for (auto& w : workers) {
+            w.join();
+        }
+        {
+            const std::lock_guard lock(s.mutex);
+            s.timer_cv.notify_all();
+        }
+        timer.join();
+        clock_.set_listener(nullptr);
+        const std::lock_guard lock(s.mutex);
+        s.state = Impl::State::STOPPED;
+        s.timers.clear();
+    }
+
+    void PowerPlant::shutdown(bool force) {
+        Impl& s = *impl_;
+        {
+            const std::lock_guard lock(s.mutex);
+            if (s.state == Impl::State::INIT) {
+                s.stop_requested  = true;
+                s.force_requested = s.force_requested || force;
+                return;
+            }
+            if (s.state == Impl::State::STOPPED) {
+                return;
+            }
+        }
+
+        // Shutdown tasks are made before the state flips so none can be refused or missed by a worker leaving
+        std::vector<std::unique_ptr<Task>> shutdown_tasks;
+        bool first = false;
+        {
+            const std::lock_guard lock(s.mutex);
+            first = s.state == Impl::State::RUNNING;
+        }
+        if (first) {
+            if (auto list = s.lifecycle_list(LIFECYCLE_SHUTDOWN)) {
+                for (const auto& r : *list) {
+                    if (auto task = s.make_task(r, nullptr)) {
+                        task->shutdown_ = true;
+                        shutdown_tasks.push_back(std::move(task));
+                    }
+                }
+            }
+        }
+        std::vector<std::unique_ptr<Task>> dropped;
+        {
+            const std::lock_guard lock(s.mutex);
+            if (s.state == Impl::State::RUNNING) {
+                s.state = Impl::State::STOPPING;
+            } else {
+                shutdown_tasks.clear();
+            }
+            if (force) {
+                for (auto* queues : {&s.pool, &s.main}) {
+                    for (auto& q : *queues) {
+                        for (auto& t : q) {
+                            dropped.push_back(std::move(t));
+                        }
+                        s.queued -= q.size();
+                        q.clear();
+                    }
+                }
+            }
+            s.pending_delays = 0;
+            s.timers.clear();
+            s.work_cv.notify_all();
+            s.main_cv.notify_all();
+            s.timer_cv.notify_all();
+        }
+        dropped.clear();
+        for (auto& task : shutdown_tasks) {
+            s.enqueue(std::move(task));
+        }
+        if (options_.mode == Mode::STEPPED && Task::current() == nullptr) {
+            bool already = false;
+            {
+                const std::lock_guard lock(s.mutex);
+                already = s.draining;
+            }
+            if (!already) {
+                s.drain();
+            }
+        }
+    }
+
+    bool PowerPlant::running() const {
+        const std::lock_guard lock(impl_->mutex);
+        return impl_->state == Impl::State::RUNNING || impl_->state == Impl::State::STOPPING;
+    }
+
+    bool PowerPlant::shutting_down() const {
+        const std::lock_guard lock(impl_->mutex);
+        return impl_->stop_requested || impl_->state == Impl::State::STOPPING || impl_->state == Impl::State::STOPPED;
+    }
+
+    void PowerPlant::run_until_idle() {
+        if (options_.mode != Mode::STEPPED) {
+            throw std::logic_error("PowerPlant::run_until_idle: only in STEPPED mode");
+        }
+        impl_->drain();
+    }
+
+    void PowerPlant::advance_to(Clock::time_point t) {
+        if (options_.mode != Mode::STEPPED) {
+            throw std::logic_error("PowerPlant::advance_to: only in STEPPED mode (a threaded plant follows its clock)");
+        }
+        Impl& s = *impl_;
+        {
+            const std::lock_guard lock(s.mutex);
+            if (s.state != Impl::State::RUNNING) {
+                return;
+            }
+        }
+        s.drain();
+        // timers in time order (bind order on ties), each followed by everything it causes
+        while (true) {
+            std::optional<std::pair<Clock::time_point, Impl::Timer>> due;
+            {
+                const std::lock_guard lock(s.mutex);
+                if (s.state != Impl::State::RUNNING) {
+                    return;
+                }
+                due = s.take_due(t);
+            }
+            if (!due) {
+                break;
+            }
+            if (due->first > clock_.now()) {
+                clock_.set(due->first);
+            }
+            s.fire(due->second);
+            s.drain();
+        }
+        if (t > clock_.now()) {
+            clock_.set(t);
+        }
+        s.drain();
+    }
+
+    std::optional<Clock::time_point> PowerPlant::next_timer() const {
+        const std::lock_guard lock(impl_->mutex);
+        if (impl_->timers.empty()) {
+            return std::nullopt;
+        }
+        return impl_->timers.begin()->first.first;
+    }
+
+    void PowerPlant::time_travel(const TimeTravel& travel) {
+        Impl& s                  = *impl_;
+        Clock::time_point target = travel.target;
+        {
+            const std::lock_guard lock(s.mutex);
+            const auto now = clock_.now();
+            switch (travel.action) {
+                case TimeTravel::Action::RELATIVE: {
+                    // every pending timer keeps its offset from now
+                    const auto offset = travel.target - now;
+                    std::map<Impl::TimerKey, Impl::Timer> moved;
+                    for (auto& [key, timer] : s.timers) {
+                        moved.emplace(Impl::TimerKey{key.first + offset, key.second}, std::move(timer));
+                    }
+                    s.timers.swap(moved);
+                    break;
+                }
+                case TimeTravel::Action::ABSOLUTE:
+                    break;
+                case TimeTravel::Action::NEAREST:
+                    if (!s.timers.empty()) {
+                        target = std::min(target, s.timers.begin()->first.first);
+                    }
+                    break;
+            }
+        }
+        clock_.set(target);
+        clock_.set_rtf(travel.rtf);
+    }
+
+    void PowerPlant::emit_erased(Scope scope, Emission emission) {
+        Impl& s = *impl_;
+        if (scope == Scope::INITIALIZE) {
+            const std::lock_guard lock(s.mutex);
+            if (s.state == Impl::State::INIT) {
+                s.initialize_queue.push_back(std::move(emission));
+                return;
+            }
+        }
+        Impl::TypeEntry& entry = s.entry(emission.type);
+        ReactionListPtr list;
+        {
+            const std::lock_guard lock(entry.mutex);
+            list = entry.reactions;
+        }
+        // tasks see the emitted value; the store is updated after all of them were made (or ran, inline)
+        if (list) {
+            if (scope == Scope::INLINE) {
+                for (const auto& r : *list) {
+                    Task task;
+                    if (s.prepare(task, r, &emission)) {
+                        s.run_task(task);
+                    }
+                }
+            } else {
+                for (const auto& r : *list) {
+                    if (auto task = s.make_task(r, &emission)) {
+                        s.enqueue(std::move(task));
+                    }
+                }
+            }
+        }
+        const std::lock_guard lock(entry.mutex);
+        entry.latest = std::move(emission.data);
+    }
+
+    void PowerPlant::emit_delayed(Emission emission, Clock::time_point when) {
+        Impl& s = *impl_;
+        const std::lock_guard lock(s.mutex);
+        if (s.state == Impl::State::STOPPING || s.state == Impl::State::STOPPED) {
+            return;
+        }
+        ++s.pending_delays;
+        s.add_timer(when, Impl::Timer{{}, {}, std::move(emission)});
+    }
+
+    std::shared_ptr<const void> PowerPlant::latest(TypeKey type) const {
+        const Impl::TypeEntry* entry = impl_->find(type);
+        if (entry == nullptr) {
+            return nullptr;
+        }
+        const std::lock_guard lock(entry->mutex);
+        return entry->latest;
+    }
+
+    std::vector<std::shared_ptr<Reaction>> PowerPlant::reactions_on(TypeKey type) const {
+        const Impl::TypeEntry* entry = impl_->find(type);
+        if (entry == nullptr) {
+            return {};
+        }
+        const std::lock_guard lock(entry->mutex);
+        return entry->reactions ? *entry->reactions : std::vector<std::shared_ptr<Reaction>>{};
+    }
+
+    void PowerPlant::emit_log(LogLevel level, LogLevel display_level, std::string reactor, std::string text) {
+        auto message           = std::make_unique<LogMessage>();
+        message->level         = level;
+        message->display_level = display_level;
+        message->reactor       = std::move(reactor);
+        message->text          = std::move(text);
+        message->time          = clock_.now();
+        if (const Task* task = Task::current()) {
+            message->task_id  = task->id;
+            message->reaction = task->reaction->label();
+        }
+        emit<Scope::INLINE>(std::move(message));
+    }
+
+    bool PowerPlant::schedule(Reaction& reaction, const Emission& emission, bool run_inline) {
+        const std::shared_ptr<Reaction> r = reaction.shared_from_this();
+        if (run_inline) {
+            Task task;
+            if (!impl_->prepare(task, r, &emission)) {
+                return false;
+            }
+            impl_->run_task(task);
+            return true;
+        }
+        auto task = impl_->make_task(r, &emission);
+        return task != nullptr && impl_->enqueue(std::move(task));
+    }
+
+    void PowerPlant::add_extension(TypeKey key, std::shared_ptr<void> object, std::function<void()> stop) {
+        impl_->extensions.push_back(Impl::Extension{key, std::move(object), std::move(stop)});
+    }
+
+    void* PowerPlant::find_extension(TypeKey key) const {
+        for (const auto& e : impl_->extensions) {
+            if (e.key == key) {
+                return e.object.get();
+            }
+        }
+        return nullptr;
+    }
+
+    std::recursive_mutex& PowerPlant::extension_mutex() const {
+        return impl_->extensions_mutex;
+    }
+
+    // ---- binding ----------------------------------------------------------------------------------------------
+
+    void PowerPlant::bind_trigger(const std::shared_ptr<Reaction>& reaction, TypeKey type) {
+        Impl::TypeEntry& entry = impl_->entry(type);
+        const std::lock_guard lock(entry.mutex);
+        entry.reactions = with_added(entry.reactions, reaction);
+    }
+
+    void PowerPlant::bind_every(const std::shared_ptr<Reaction>& reaction, Clock::duration period) {
+        if (period <= Clock::duration::zero()) {
+            throw std::invalid_argument("Every: the period of reaction '" + reaction->label() + "' must be positive");
+        }
+        Impl& s = *impl_;
+        const std::lock_guard lock(s.mutex);
+        if (s.state == Impl::State::INIT) {
+            s.unarmed_every.emplace_back(reaction, period);
+        } else if (s.state == Impl::State::RUNNING) {
+            s.add_timer(clock_.now() + period, Impl::Timer{reaction, period, std::nullopt});
+        }
+    }
+
+    void PowerPlant::bind_lifecycle(const std::shared_ptr<Reaction>& reaction, int which) {
+        const std::lock_guard lock(impl_->lists_mutex);
+        auto& list = impl_->lifecycle.at(static_cast<std::size_t>(which));
+        list       = with_added(list, reaction);
+    }
+
+    void PowerPlant::unbind(Reaction& reaction) {
+        for (TypeKey type : reaction.triggers_) {
+            if (Impl::TypeEntry* entry = impl_->find(type)) {
+                const std::lock_guard lock(entry->mutex);
+                entry->reactions = with_removed(entry->reactions, &reaction);
+            }
+        }
+        const std::lock_guard lock(impl_->lists_mutex);
+        for (auto& list : impl_->lifecycle) {
+            list = with_removed(list, &reaction);
+        }
+        // Every timers notice the unbind when they next fire
+    }
+
+    // ---- Reaction, BindContext, ReactionHandle ------------------------------------------------------------------
+
+    Reaction::Reaction(
+        PowerPlant& plant, Reactor* reactor, std::uint64_t id, std::string label, std::string reactor_name)
+        : plant_(plant), reactor_(reactor), id_(id), label_(std::move(label)), reactor_name_(std::move(reactor_name)) {}
+
+    Reaction::~Reaction() = default;
+
+    void Reaction::unbind() {
+        if (!bound_.exchange(false, std::memory_order_acq_rel)) {
+            return;
+        }
+        plant_.unbind(*this);
+        std::vector<std::function<void(Reaction&)>> unbinders;
+        {
+            const std::lock_guard lock(unbind_mutex_);
+            unbinders.swap(unbinders_);
+        }
+        for (auto& f : unbinders) {
+            f(*this);
+        }
+    }
+
+    void BindContext::trigger_on(TypeKey type) {
+        triggers_.push_back(type);
+    }
+    void BindContext::every(Clock::duration period) {
+        periods_.push_back(period);
+    }
+    void BindContext::on_startup() {
+        lifecycle_.push_back(LIFECYCLE_STARTUP);
+    }
+    void BindContext::on_shutdown() {
+        lifecycle_.push_back(LIFECYCLE_SHUTDOWN);
+    }
+    void BindContext::on_idle() {
+        lifecycle_.push_back(LIFECYCLE_IDLE);
+    }
+    void BindContext::set_priority(int p) {
+        reaction.priority_ = priority_set_ ? std::max(reaction.priority_, p) : p;
+        priority_set_      = true;
+    }
+    void BindContext::set_main_thread() {
+        reaction.main_thread_ = true;
+    }
+    void BindContext::add_group(TypeKey key, int concurrency) {
+        if (concurrency < 1) {
+            throw std::invalid_argument("Group: concurrency of reaction '" + reaction.label() + "' must be at least 1");
+        }
+        for (const auto& g : reaction.groups_) {
+            if (g.first == key) {
+                return;
+            }
+        }
+        reaction.groups_.emplace_back(key, concurrency);
+    }
+    void BindContext::set_buffer(std::size_t n) {
+        reaction.buffer_ = std::min(reaction.buffer_, n);
+    }
+
+    void BindContext::commit() {
+        const std::shared_ptr<Reaction> self = reaction.shared_from_this();
+        for (TypeKey type : triggers_) {
+            if (std::find(reaction.triggers_.begin(), reaction.triggers_.end(), type) == reaction.triggers_.end()) {
+                reaction.triggers_.push_back(type);
+                plant.bind_trigger(self, type);
+            }
+        }
+        for (auto period : periods_) {
+            plant.bind_every(self, period);
+        }
+        for (int which : lifecycle_) {
+            plant.bind_lifecycle(self, which);
+        }
+        for (auto& f : after_) {
+            f(reaction);
+        }
+    }
+
+    void ReactionHandle::enable(bool on) const {
+        if (auto r = reaction_.lock()) {
+            r->enable(on);
+        }
+    }
+    bool ReactionHandle::enabled() const {
+        auto r = reaction_.lock();
+        return r && r->enabled();
+    }
+    void ReactionHandle::unbind() const {
+        if (auto r = reaction_.lock()) {
+            r->unbind();
+        }
+    }
+    ReactionHandle::operator bool() const {
+        auto r = reaction_.lock();
+        return r && r->bound();
+    }
+
+}  // namespace kestrel
