@@ -1,8 +1,10 @@
 # SPDX-License-Identifier: MIT
 # The reactive runtime (namespace kestrel): PowerPlant, Reactor, the DSL words, the clock, logging.
 kestrel_add_library(framework
-    SOURCES src/Clock.cpp src/PowerPlant.cpp src/Reactor.cpp
+    SOURCES src/Clock.cpp src/PowerPlant.cpp src/Reactor.cpp src/ConsoleLogHandler.cpp
     PUBLIC Threads::Threads)
 
 kestrel_add_test(framework_Clock SOURCES tests/Clock_test.cpp DEPS kestrel::framework)
 kestrel_add_test(framework_PowerPlant SOURCES tests/PowerPlant_test.cpp DEPS kestrel::framework)
+kestrel_add_test(framework_Reactor SOURCES tests/Reactor_test.cpp DEPS kestrel::framework)
+kestrel_add_test(framework_ConsoleLogHandler SOURCES tests/ConsoleLogHandler_test.cpp DEPS kestrel::framework)
