@@ -8,3 +8,7 @@ kestrel_add_test(framework_Clock SOURCES tests/Clock_test.cpp DEPS kestrel::fram
 kestrel_add_test(framework_PowerPlant SOURCES tests/PowerPlant_test.cpp DEPS kestrel::framework)
 kestrel_add_test(framework_Reactor SOURCES tests/Reactor_test.cpp DEPS kestrel::framework)
 kestrel_add_test(framework_ConsoleLogHandler SOURCES tests/ConsoleLogHandler_test.cpp DEPS kestrel::framework)
+
+# the module test harness (links GoogleTest: only tests use it)
+kestrel_add_library(framework_testing SOURCES src/Harness.cpp PUBLIC kestrel::framework GTest::gtest)
+kestrel_add_test(framework_Harness SOURCES tests/Harness_test.cpp DEPS kestrel::framework_testing)
