@@ -286,7 +286,15 @@ case "$command" in
     setup) cmd_setup "$@" ;;
     build) cmd_build "$@" ;;
     test) cmd_test "$@" ;;
-    run) parse_preset "$@"; cmd_run "${REST[@]+"${REST[@]}"}" ;;
+    run)
+        # only options before the role name choose the preset; everything after it belongs to the role
+        while [ $# -gt 0 ] && [[ "$1" == --* ]] && [ "$1" != "--" ]; do
+            parse_preset "$1" "${2:-}"
+            [ "$1" = "--preset" ] && shift
+            shift
+        done
+        cmd_run "$@"
+        ;;
     bench) parse_preset "$@"; cmd_bench "${REST[@]+"${REST[@]}"}" ;;
     format) cmd_format "$@" ;;
     lint) cmd_lint "$@" ;;
