@@ -12,3 +12,7 @@ kestrel_add_test(framework_ConsoleLogHandler SOURCES tests/ConsoleLogHandler_tes
 # the module test harness (links GoogleTest: only tests use it)
 kestrel_add_library(framework_testing SOURCES src/Harness.cpp PUBLIC kestrel::framework GTest::gtest)
 kestrel_add_test(framework_Harness SOURCES tests/Harness_test.cpp DEPS kestrel::framework_testing)
+
+# the Configuration word (a word written with the extension hooks, on lib/config)
+kestrel_add_library(framework_config SOURCES src/Configuration.cpp PUBLIC kestrel::framework kestrel::config)
+kestrel_add_test(framework_Configuration SOURCES tests/Configuration_test.cpp DEPS kestrel::framework_config)

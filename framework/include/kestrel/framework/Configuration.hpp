@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "kestrel/config/Config.hpp"
+#include "kestrel/framework/PowerPlant.hpp"
+#include "kestrel/framework/Reaction.hpp"
+
+namespace kestrel {
+
+    /// Where a module's configuration file is looked for, in layer order (later layers override earlier ones):
+    /// `<root>/<file>` (the default, holding every key) -> `<root>/<platform>/<file>` -> `<root>/<robot>/<file>` ->
+    /// `<root>/<role>/<file>`. Empty names skip their layer.
+    struct ConfigurationLayers {
+        std::filesystem::path root = "config";
+        std::string platform;  ///< "sim" or "real"
+        std::string robot;     ///< e.g. "nugus1"
+        std::string role;      ///< the binary, e.g. "soccer"
+        /// How often a threaded plant's watcher looks at the files (real time).
+        std::chrono::milliseconds poll_period{200};
+    };
+
+    /// The per-plant configuration service behind the Configuration word: the layer settings and the file watcher.
+    ///
+    /// Set the layers before installing modules: `plant.extension<ConfigurationService>().set_layers({...})`.
+    /// In THREADED mode a watcher thread polls the files; in STEPPED mode nothing changes by itself (a stepped run
+    /// stays reproducible) and a test calls poll().
+    class ConfigurationService {
+    public:
+        explicit ConfigurationService(PowerPlant& plant);
+        ConfigurationService(const ConfigurationService&)            = delete;
+        ConfigurationService& operator=(const ConfigurationService&) = delete;
+        ~ConfigurationService();
+
+        void set_layers(ConfigurationLayers layers);
+        [[nodiscard]] ConfigurationLayers layers() const;
+        /// The layer files of `file` (existing or not), in order.
+        [[nodiscard]] std::vector<std::filesystem::path> files_for(const std::filesystem::path& file) const;
+
+        /// Look at every watched file now; each watch whose files changed (content or modification time, created or
+        /// removed) reloads and, if that succeeds, re-runs its reaction. Returns the number of reloads attempted.
+        int poll();
+        /// Stop the watcher thread (the plant calls this before destroying reactors).
+        void stop();
+
+        /// For the Configuration word: watch `files` for `reaction`; `reload` re-reads them (it logs its own errors).
+        void watch(Reaction& reaction, std::vector<std::filesystem::path> files, std::function<void()> reload);
+        void forget(const Reaction& reaction);
+
+    private:
+        struct Stamp {
+            bool exists = false;
+            std::filesystem::file_time_type modified;
+            std::size_t content_hash            = 0;
+            bool operator==(const Stamp&) const = default;
+        };
+        struct Watch {
+            const Reaction* reaction;
+            std::vector<std::filesystem::path> files;
+            std::vector<Stamp> stamps;
+            std::function<void()> reload;
+        };
+        static Stamp stamp(const std::filesystem::path& file);
+        void watcher_loop();
+
+        PowerPlant& plant_;
+        mutable std::mutex mutex_;
+        ConfigurationLayers layers_;
+        std::vector<Watch> watches_;
+        std::mutex poll_mutex_;
+        std::condition_variable wake_;
+        bool stopping_ = false;
+        std::thread watcher_;
+    };
+
+    namespace detail {
+        /// Reads the layers of one file: a missing default is a warning (the struct's defaults are used); every
+        /// other problem throws config::Error naming file, key path and what was expected.
+        config::Document load_layers(const std::vector<std::filesystem::path>& files,
+                                     PowerPlant& plant,
+                                     const std::string& reactor_name);
+    }  // namespace detail
+
+    /// The Configuration word, written with the extension hooks alone:
+    /// `on<Configuration<WalkConfig>>("Walk.yaml").then([this](const WalkConfig& c) { ... })`.
+    ///
+    /// T is a typed config struct with a `void read(config::Reader&, T&)` found by ADL. bind() reads the layered
+    /// file (ConfigurationLayers) and runs the callback once, inline, while the reactor is being installed; a bad
+    /// file makes install() throw config::Error ("config/Walk.yaml: step.height: expected 0 .. 0.2 m, got 1.5").
+    /// When a layer file changes the callback runs again with the new merged values; a reload error is logged
+    /// (ERROR, naming file and key) and the previous values stay. get() supplies `const T&`.
+    template <typename T>
+    struct Configuration {
+        struct State {
+            std::mutex mutex;
+            std::shared_ptr<const T> current;
+        };
+
+        static void bind(BindContext& ctx, const std::filesystem::path& file) {
+            auto& service = ctx.plant.template extension<ConfigurationService>();
+            auto files    = service.files_for(file);
+            State& state  = ctx.template make_state<State>();
+            state.current = std::make_shared<const T>(
+                config::read<T>(detail::load_layers(files, ctx.plant, ctx.reaction.reactor_name())));
+            Reaction* reaction = &ctx.reaction;
+            PowerPlant* plant  = &ctx.plant;
+            service.watch(ctx.reaction, files, [plant, reaction, files] {
+                // reload: a bad edit is logged and the old values stay
+                std::shared_ptr<const T> next;
+                try {
+                    next = std::make_shared<const T>(
+                        config::read<T>(detail::load_layers(files, *plant, reaction->reactor_name())));
+                } catch (const std::exception& e) {
+                    plant->emit_log(
+                        ERROR, ERROR, reaction->reactor_name(), std::string("configuration reload: ") + e.what());
+                    return;
+                }
+                {
+                    State* s = reaction->state<State>();
+                    const std::lock_guard lock(s->mutex);
+                    s->current = next;
+                }
+                plant->schedule(*reaction, Emission{type_key<Configuration<T>>(), next});
+            });
+            ctx.after_bind([](Reaction& r) {
+                State* s = r.state<State>();
+                std::shared_ptr<const T> first;
+                {
+                    const std::lock_guard lock(s->mutex);
+                    first = s->current;
+                }
+                r.powerplant().schedule(r, Emission{type_key<Configuration<T>>(), first}, true);
+            });
+        }
+
+        static std::shared_ptr<const T> get(const TaskContext& ctx) {
+            if (ctx.emission != nullptr && ctx.emission->type == type_key<Configuration<T>>()) {
+                return std::static_pointer_cast<const T>(ctx.emission->data);
+            }
+            State* s = ctx.reaction.state<State>();
+            const std::lock_guard lock(s->mutex);
+            return s->current;
+        }
+
+        static void unbind(Reaction& reaction) {
+            reaction.powerplant().extension<ConfigurationService>().forget(reaction);
+        }
+    };
+
+}  // namespace kestrel

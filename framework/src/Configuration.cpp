@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: MIT
+#include "kestrel/framework/Configuration.hpp"
+
+#include <fstream>
+#include <sstream>
+
+namespace kestrel {
+
+    ConfigurationService::ConfigurationService(PowerPlant& plant) : plant_(plant) {}
+
+    ConfigurationService::~ConfigurationService() {
+        stop();
+    }
+
+    void ConfigurationService::set_layers(ConfigurationLayers layers) {
+        const std::lock_guard lock(mutex_);
+        layers_ = std::move(layers);
+    }
+
+    ConfigurationLayers ConfigurationService::layers() const {
+        const std::lock_guard lock(mutex_);
+        return layers_;
+    }
+
+    std::vector<std::filesystem::path> ConfigurationService::files_for(const std::filesystem::path& file) const {
+        const ConfigurationLayers l = layers();
+        std::vector<std::filesystem::path> files{l.root / file};
+        for (const std::string* layer : {&l.platform, &l.robot, &l.role}) {
+            if (!layer->empty()) {
+                files.push_back(l.root / *layer / file);
+            }
+        }
+        return files;
+    }
+
+    ConfigurationService::Stamp ConfigurationService::stamp(const std::filesystem::path& file) {
+        Stamp s;
+        std::error_code error;
+        s.exists = std::filesystem::is_regular_file(file, error);
+        if (!s.exists) {
+            return s;
+        }
+        s.modified = std::filesystem::last_write_time(file, error);
+        // content too, so an edit within the file system's time granularity is still seen
+        std::ifstream in(file, std::ios::binary);
+        std::ostringstream content;
+        content << in.rdbuf();
+        s.content_hash = std::hash<std::string>{}(content.str());
+        return s;
+    }
+
+    void ConfigurationService::watch(Reaction& reaction,
+                                     std::vector<std::filesystem::path> files,
+                                     std::function<void()> reload) {
+        Watch w{&reaction, std::move(files), {}, std::move(reload)};
+        for (const auto& f : w.files) {
+            w.stamps.push_back(stamp(f));
+        }
+        const std::lock_guard lock(mutex_);
+        watches_.push_back(std::move(w));
+        // a threaded plant watches by itself; a stepped one only when told (reproducible runs)
+        if (plant_.mode() == PlantMode::THREADED && !watcher_.joinable() && !stopping_) {
+            watcher_ = std::thread([this] { watcher_loop(); });
+        }
+    }
+
+    void ConfigurationService::forget(const Reaction& reaction) {
+        const std::lock_guard poll_lock(poll_mutex_);
+        const std::lock_guard lock(mutex_);
+        std::erase_if(watches_, [&](const Watch& w) { return w.reaction == &reaction; });
+    }
+
+    int ConfigurationService::poll() {
+        // one poll at a time; reloads run outside the list lock (they log and schedule)
+        const std::lock_guard poll_lock(poll_mutex_);
+        std::vector<std::function<void()>> reloads;
+        {
+            const std::lock_guard lock(mutex_);
+            for (auto& w : watches_) {
+                bool changed = false;
+                for (std::size_t i = 0; i < w.files.size(); ++i) {
+                    Stamp now = stamp(w.files[i]);
+                    if (!(now == w.stamps[i])) {
+                        w.stamps[i] = now;
+                        changed     = true;
+                    }
+                }
+                if (changed) {
+                    reloads.push_back(w.reload);
+                }
+            }
+        }
+        for (auto& reload : reloads) {
+            reload();
+        }
+        return static_cast<int>(reloads.size());
+    }
+
+    void ConfigurationService::stop() {
+        {
+            const std::lock_guard lock(mutex_);
+            stopping_ = true;
+        }
+        wake_.notify_all();
+        if (watcher_.joinable()) {
+            watcher_.join();
+        }
+    }
+
+    void ConfigurationService::watcher_loop() {
+        std::unique_lock lock(mutex_);
+        while (!stopping_) {
+            wake_.wait_for(lock, layers_.poll_period);
+            if (stopping_) {
+                break;
+            }
+            lock.unlock();
+            poll();
+            lock.lock();
+        }
+    }
+
+    namespace detail {
+
+        config::Document load_layers(const std::vector<std::filesystem::path>& files,
+                                     PowerPlant& plant,
+                                     const std::string& reactor_name) {
+            std::vector<std::filesystem::path> present;
+            for (const auto& f : files) {
+                if (std::filesystem::exists(f)) {
+                    present.push_back(f);
+                }
+            }
+            if (present.empty() || present.front() != files.front()) {
+                plant.emit_log(WARN,
+                               WARN,
+                               reactor_name,
+                               files.front().string() + ": missing; using the built-in defaults of its config struct");
+            }
+            if (present.empty()) {
+                return config::Document::from_string("{}", files.front().string());
+            }
+            return config::Document::layered(present);
+        }
+
+    }  // namespace detail
+
+}  // namespace kestrel
