@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "kestrel/kinematics/RobotModel.hpp"
+
+namespace kestrel::kinematics {
+
+    /// Reads a URDF file into a RobotModel. Supports revolute, continuous, prismatic, fixed and floating joints,
+    /// joint origins, axes and limits, and link inertials; visual and collision geometry, transmissions and vendor
+    /// extensions (e.g. `<mujoco>`) are ignored. A `<limit>` without lower/upper leaves the joint unlimited.
+    /// Throws ModelError naming the file, line and element on malformed input: missing or duplicate links, a
+    /// joint whose parent or child does not exist, a link with two parents, a cycle, more than one root, an
+    /// unknown joint type, a negative mass or an inertia that is not positive semi-definite, an unparsable number.
+    RobotModel parse_urdf_file(const std::filesystem::path& path);
+
+    /// Same as parse_urdf_file for URDF text; `source` names it in error messages.
+    RobotModel parse_urdf_string(std::string_view text, const std::string& source = "<urdf string>");
+
+}  // namespace kestrel::kinematics
