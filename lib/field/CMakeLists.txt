@@ -5,3 +5,8 @@ kestrel_add_library(field SOURCES src/FieldDescription.cpp src/FieldModel.cpp PU
 
 kestrel_add_test(field_description SOURCES tests/FieldDescription_test.cpp DEPS kestrel::field)
 kestrel_add_test(field_model SOURCES tests/FieldModel_test.cpp DEPS kestrel::field)
+
+# reading field descriptions from YAML (kept apart so the model itself needs no YAML)
+kestrel_add_library(field_config SOURCES src/FieldDescription_config.cpp PUBLIC kestrel::field PRIVATE kestrel::config)
+kestrel_add_test(field_description_config SOURCES tests/FieldDescription_config_test.cpp
+                 DEPS kestrel::field_config kestrel::config)
