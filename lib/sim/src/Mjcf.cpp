@@ -78,16 +78,16 @@ namespace kestrel::sim {
                 // mass properties; the URDF's massless frames (soles, cameras) get none
                 if (l.mass > 1e-9) {
                     const Eigen::Matrix3d& I = l.inertia;
-                    xml << indent << "<inertial pos=\"" << vec(l.rCLl) << "\" mass=\"" << l.mass
-                        << "\" fullinertia=\"" << I(0, 0) << ' ' << I(1, 1) << ' ' << I(2, 2) << ' ' << I(0, 1) << ' '
-                        << I(0, 2) << ' ' << I(1, 2) << "\"/>\n";
+                    xml << indent << "<inertial pos=\"" << vec(l.rCLl) << "\" mass=\"" << l.mass << "\" fullinertia=\""
+                        << I(0, 0) << ' ' << I(1, 1) << ' ' << I(2, 2) << ' ' << I(0, 1) << ' ' << I(0, 2) << ' '
+                        << I(1, 2) << "\"/>\n";
                 }
 
                 // collision boxes, which are also what is drawn; the torso and head carry the team colour
-                const bool foot = l.name == spec.foot_links[0] || l.name == spec.foot_links[1];
-                const bool team_part = l.name == spec.urdf.root || l.name.find("head") != std::string::npos;
+                const bool foot       = l.name == spec.foot_links[0] || l.name == spec.foot_links[1];
+                const bool team_part  = l.name == spec.urdf.root || l.name.find("head") != std::string::npos;
                 const char* team_rgba = placement.team == Team::RED ? "0.85 0.15 0.15 1" : "0.15 0.3 0.9 1";
-                int box_index = 0;
+                int box_index         = 0;
                 for (const auto& b : l.boxes) {
                     if (b.size.minCoeff() < 1e-3) {
                         continue;  // placeholder boxes of massless frames
@@ -113,7 +113,8 @@ namespace kestrel::sim {
                 if (l.name == spec.camera_link) {
                     const double fovy = 2.0 * std::atan(0.5 * spec.lens.height / spec.lens.focal_length);
                     xml << indent << "<camera name=\"" << name("camera") << "\" pos=\"0 0 0\" quat=\""
-                        << quat(detail::mujoco_camera_in_c()) << "\" fovy=\"" << fovy * 180.0 / std::numbers::pi << "\"/>\n";
+                        << quat(detail::mujoco_camera_in_c()) << "\" fovy=\"" << fovy * 180.0 / std::numbers::pi
+                        << "\"/>\n";
                 }
 
                 // children, each in the frame of its joint
@@ -131,8 +132,7 @@ namespace kestrel::sim {
                             const auto& p = s->parameters;
                             xml << " range=\"" << s->lower << ' ' << s->upper << "\" armature=\"" << p.armature
                                 << "\" damping=\"" << p.damping << "\" frictionloss=\"" << p.frictionloss << "\"";
-                        }
-                        else if (j.type == UrdfJointType::REVOLUTE && j.limited) {
+                        } else if (j.type == UrdfJointType::REVOLUTE && j.limited) {
                             xml << " range=\"" << j.lower << ' ' << j.upper << "\"";
                         }
                         xml << "/>\n";
@@ -172,10 +172,11 @@ namespace kestrel::sim {
                 const std::string foot       = side == 0 ? "left_foot_" : "right_foot_";
                 for (int c = 0; c < 4; ++c) {
                     const Eigen::Vector3d rSs = Hsl * corners[static_cast<std::size_t>(c)];
-                    const std::string corner  = std::string(rSs.x() > centre.x() ? "f" : "b") +
-                                               (rSs.y() > centre.y() ? "l" : "r");
-                    xml << indent << "<site name=\"" << name(foot + corner) << "\" type=\"sphere\" size=\"0.015\" pos=\""
-                        << vec(corners[static_cast<std::size_t>(c)]) << "\" rgba=\"1 1 0 0.3\" group=\"4\"/>\n";
+                    const std::string corner =
+                        std::string(rSs.x() > centre.x() ? "f" : "b") + (rSs.y() > centre.y() ? "l" : "r");
+                    xml << indent << "<site name=\"" << name(foot + corner)
+                        << "\" type=\"sphere\" size=\"0.015\" pos=\"" << vec(corners[static_cast<std::size_t>(c)])
+                        << "\" rgba=\"1 1 0 0.3\" group=\"4\"/>\n";
                 }
             }
         };
@@ -189,8 +190,8 @@ namespace kestrel::sim {
                 const std::string side = sx > 0 ? "own" : "opponent";
                 const double x         = sx * f.length / 2.0;
                 const double y         = f.goal.width / 2.0 + d / 2.0;
-                const std::string attr = "\" contype=\"" + std::to_string(CONTACT_GOAL) +
-                                         "\" conaffinity=\"0\" rgba=\"1 1 1 1\"/>\n";
+                const std::string attr =
+                    "\" contype=\"" + std::to_string(CONTACT_GOAL) + "\" conaffinity=\"0\" rgba=\"1 1 1 1\"/>\n";
                 // posts and crossbar, white cylinders
                 for (const double sy : {-1.0, 1.0}) {
                     xml << "    <geom name=\"goal_post_" << side << (sy < 0 ? "_right" : "_left")
@@ -200,8 +201,8 @@ namespace kestrel::sim {
                 xml << "    <geom name=\"goal_bar_" << side << "\" type=\"cylinder\" fromto=\"" << x << ' ' << -y << ' '
                     << top - d / 2.0 << ' ' << x << ' ' << y << ' ' << top - d / 2.0 << "\" size=\"" << d / 2.0 << attr;
                 // net: back, two sides and roof, thin translucent boxes that stop the ball
-                const double depth = f.goal.depth;
-                const double back  = x + sx * (depth + d / 2.0);
+                const double depth    = f.goal.depth;
+                const double back     = x + sx * (depth + d / 2.0);
                 const std::string net = "\" contype=\"" + std::to_string(CONTACT_GOAL) +
                                         "\" conaffinity=\"0\" group=\"" + std::to_string(NET_GROUP) +
                                         "\" rgba=\"0.9 0.9 0.9 0.35\"/>\n";
@@ -209,8 +210,8 @@ namespace kestrel::sim {
                     << "\" pos=\"" << back << " 0 " << top / 2.0 << net;
                 for (const double sy : {-1.0, 1.0}) {
                     xml << "    <geom name=\"net_" << side << "_side" << index++ << "\" type=\"box\" size=\""
-                        << (depth + d / 2.0) / 2.0 << " 0.005 " << top / 2.0 << "\" pos=\""
-                        << (x + back) / 2.0 << ' ' << sy * y << ' ' << top / 2.0 << net;
+                        << (depth + d / 2.0) / 2.0 << " 0.005 " << top / 2.0 << "\" pos=\"" << (x + back) / 2.0 << ' '
+                        << sy * y << ' ' << top / 2.0 << net;
                 }
                 xml << "    <geom name=\"net_" << side << "_roof\" type=\"box\" size=\"" << (depth + d / 2.0) / 2.0
                     << ' ' << y << " 0.005\" pos=\"" << (x + back) / 2.0 << " 0 " << top << net;
@@ -235,14 +236,14 @@ namespace kestrel::sim {
         std::memcpy(tex.data(), &width, 4);
         std::memcpy(tex.data() + 4, &height, 4);
 
-        // grass everywhere, then line coverage per texel from 4 x 4 samples, only near lines
+        // grass everywhere, then line coverage per texel from 4 x 4 samples, primitive by primitive near each line
         const std::uint8_t grass[3] = {34, 110, 38};
         const double half_line      = model.description().line_width / 2.0;
         std::vector<float> coverage(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0.0F);
         auto texel_centre = [&](int col, int row) {
             return Eigen::Vector2d(-half.x() + (col + 0.5) * FIELD_TEXEL, half.y() - (row + 0.5) * FIELD_TEXEL);
         };
-        auto paint = [&](double x0, double y0, double x1, double y1) {
+        auto paint = [&](double x0, double y0, double x1, double y1, const auto& distance_to) {
             const int c0 = std::max(0, static_cast<int>(std::floor((x0 + half.x()) / FIELD_TEXEL)) - 1);
             const int c1 = std::min(width - 1, static_cast<int>(std::ceil((x1 + half.x()) / FIELD_TEXEL)) + 1);
             const int r0 = std::max(0, static_cast<int>(std::floor((half.y() - y1) / FIELD_TEXEL)) - 1);
@@ -258,9 +259,9 @@ namespace kestrel::sim {
                     int inside                   = 0;
                     for (int sy = 0; sy < 4; ++sy) {
                         for (int sx = 0; sx < 4; ++sx) {
-                            const Eigen::Vector2d p = centre + FIELD_TEXEL * Eigen::Vector2d((sx - 1.5) / 4.0,
-                                                                                            (sy - 1.5) / 4.0);
-                            inside += model.on_line(p) ? 1 : 0;
+                            const Eigen::Vector2d p =
+                                centre + FIELD_TEXEL * Eigen::Vector2d((sx - 1.5) / 4.0, (sy - 1.5) / 4.0);
+                            inside += distance_to(p) <= half_line ? 1 : 0;
                         }
                     }
                     cov = std::max(cov, inside / 16.0F);
@@ -271,7 +272,8 @@ namespace kestrel::sim {
             paint(std::min(s.rAFf.x(), s.rBFf.x()) - half_line,
                   std::min(s.rAFf.y(), s.rBFf.y()) - half_line,
                   std::max(s.rAFf.x(), s.rBFf.x()) + half_line,
-                  std::max(s.rAFf.y(), s.rBFf.y()) + half_line);
+                  std::max(s.rAFf.y(), s.rBFf.y()) + half_line,
+                  [&s](const Eigen::Vector2d& p) { return field::distance(s, p); });
         }
         for (const auto& a : model.arcs()) {
             // the annulus only, in small angular pieces, so the circle's inside is not sampled
@@ -288,12 +290,12 @@ namespace kestrel::sim {
                         y1 = std::max(y1, a.rCFf.y() + r * std::sin(t));
                     }
                 }
-                paint(x0, y0, x1, y1);
+                paint(x0, y0, x1, y1, [&a](const Eigen::Vector2d& p) { return field::distance(a, p); });
             }
         }
         for (std::size_t i = 0; i < coverage.size(); ++i) {
             for (int ch = 0; ch < 3; ++ch) {
-                const double v = grass[ch] + (245.0 - grass[ch]) * coverage[i];
+                const double v                                = grass[ch] + (245.0 - grass[ch]) * coverage[i];
                 tex[8 + 3 * i + static_cast<std::size_t>(ch)] = static_cast<std::uint8_t>(std::lround(v));
             }
         }
@@ -338,8 +340,9 @@ namespace kestrel::sim {
             const auto& lens = world.robot.lens;
             if (lens.projection != visualmesh::Projection::RECTILINEAR || lens.k[0] != 0.0 || lens.k[1] != 0.0 ||
                 lens.centre[0] != 0.0 || lens.centre[1] != 0.0) {
-                throw Error("world.robot.lens: MuJoCo 2.2.2 renders only rectilinear lenses without distortion or "
-                            "centre offset");
+                throw Error(
+                    "world.robot.lens: MuJoCo 2.2.2 renders only rectilinear lenses without distortion or "
+                    "centre offset");
             }
             for (const auto& s : world.robot.servos) {
                 if (world.robot.urdf.joint(s.joint) == nullptr) {
@@ -347,17 +350,21 @@ namespace kestrel::sim {
                                 "', which the robot does not define");
                 }
             }
-            for (const auto& l : {world.robot.imu_link, world.robot.camera_link, world.robot.foot_links[0],
-                                  world.robot.foot_links[1], world.robot.sole_links[0], world.robot.sole_links[1]}) {
+            for (const auto& l : {world.robot.imu_link,
+                                  world.robot.camera_link,
+                                  world.robot.foot_links[0],
+                                  world.robot.foot_links[1],
+                                  world.robot.sole_links[0],
+                                  world.robot.sole_links[1]}) {
                 if (world.robot.urdf.link(l) == nullptr) {
                     throw Error(world.robot.urdf.source + ": link '" + l + "' named by the robot spec is not defined");
                 }
             }
         }
 
-        const int n               = static_cast<int>(world.robots.size());
-        const int offwidth        = std::max(world.overview_width, world.robots.empty() ? 1 : world.robot.lens.width);
-        const int offheight       = std::max(world.overview_height, world.robots.empty() ? 1 : world.robot.lens.height);
+        const int n         = static_cast<int>(world.robots.size());
+        const int offwidth  = std::max(world.overview_width, world.robots.empty() ? 1 : world.robot.lens.width);
+        const int offheight = std::max(world.overview_height, world.robots.empty() ? 1 : world.robot.lens.height);
         Writer xml;
         xml << "<mujoco model=\"kestrel\">\n"
             << "  <compiler angle=\"radian\" autolimits=\"true\" inertiafromgeom=\"false\" balanceinertia=\"true\" "
@@ -386,7 +393,7 @@ namespace kestrel::sim {
         goals(xml, model);
 
         // the ball: a thin-shelled sphere that rolls (condim 6 gives rolling and spinning friction)
-        const auto& b       = world.ball;
+        const auto& b        = world.ball;
         const double inertia = 2.0 / 3.0 * b.mass * b.radius * b.radius;
         int ball_affinity    = CONTACT_FLOOR | CONTACT_GOAL;
         for (int i = 0; i < n; ++i) {
@@ -405,9 +412,8 @@ namespace kestrel::sim {
         for (int i = 0; i < n; ++i) {
             const auto& p = world.robots[static_cast<std::size_t>(i)];
             RobotWriter robot{world, world.robot, p, i, xml, {}};
-            const UrdfLink* root = world.robot.urdf.link(world.robot.urdf.root);
-            const Eigen::Matrix3d R =
-                Eigen::AngleAxisd(p.pose.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+            const UrdfLink* root    = world.robot.urdf.link(world.robot.urdf.root);
+            const Eigen::Matrix3d R = Eigen::AngleAxisd(p.pose.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
             xml << "    <body name=\"" << robot.name(root->name) << "\" pos=\"" << p.pose.x() << ' ' << p.pose.y()
                 << " 1\" quat=\"" << quat(R) << "\">\n"
                 << "      <freejoint name=\"" << robot.name("root") << "\"/>\n";
@@ -434,8 +440,7 @@ namespace kestrel::sim {
             }
             xml << "  </actuator>\n  <sensor>\n";
             for (const auto& p : world.robots) {
-                xml << "    <accelerometer name=\"" << p.prefix << "accelerometer\" site=\"" << p.prefix
-                    << "imu\"/>\n"
+                xml << "    <accelerometer name=\"" << p.prefix << "accelerometer\" site=\"" << p.prefix << "imu\"/>\n"
                     << "    <gyro name=\"" << p.prefix << "gyro\" site=\"" << p.prefix << "imu\"/>\n";
                 for (const char* foot : {"left_foot_", "right_foot_"}) {
                     for (const char* corner : {"fl", "fr", "bl", "br"}) {
@@ -447,7 +452,7 @@ namespace kestrel::sim {
             xml << "  </sensor>\n";
         }
         xml << "</mujoco>\n";
-        (void) f;
+        (void)f;
         return xml.out.str();
     }
 

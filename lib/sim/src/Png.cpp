@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "kestrel/sim/Png.hpp"
 
-#include <png.h>
-
 #include <cmath>
 #include <cstdio>
+
+#include <png.h>
 
 #include "kestrel/sim/Error.hpp"
 
@@ -12,8 +12,13 @@ namespace kestrel::sim {
 
     namespace {
 
-        void write(const std::filesystem::path& file, int width, int height, int colour_type, int bit_depth,
-                   const std::uint8_t* rows, std::size_t row_bytes) {
+        void write(const std::filesystem::path& file,
+                   int width,
+                   int height,
+                   int colour_type,
+                   int bit_depth,
+                   const std::uint8_t* rows,
+                   std::size_t row_bytes) {
             FILE* out = std::fopen(file.c_str(), "wb");
             if (out == nullptr) {
                 throw Error(file.string() + ": cannot open for writing");
@@ -26,8 +31,15 @@ namespace kestrel::sim {
                 throw Error(file.string() + ": libpng failed to write the image");
             }
             png_init_io(png, out);
-            png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), bit_depth,
-                         colour_type, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+            png_set_IHDR(png,
+                         info,
+                         static_cast<png_uint_32>(width),
+                         static_cast<png_uint_32>(height),
+                         bit_depth,
+                         colour_type,
+                         PNG_INTERLACE_NONE,
+                         PNG_COMPRESSION_TYPE_DEFAULT,
+                         PNG_FILTER_TYPE_DEFAULT);
             png_write_info(png, info);
             // PNG stores 16-bit samples big-endian
             if (bit_depth == 16) {
@@ -43,18 +55,20 @@ namespace kestrel::sim {
 
     }  // namespace
 
-    void write_png(const std::filesystem::path& file,
-                   int width,
-                   int height,
-                   int channels,
-                   std::span<const std::uint8_t> pixels) {
-        if ((channels != 1 && channels != 3) ||
-            pixels.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
-                                 static_cast<std::size_t>(channels)) {
+    void write_png(
+        const std::filesystem::path& file, int width, int height, int channels, std::span<const std::uint8_t> pixels) {
+        if ((channels != 1 && channels != 3) || pixels.size() != static_cast<std::size_t>(width) *
+                                                                     static_cast<std::size_t>(height) *
+                                                                     static_cast<std::size_t>(channels)) {
             throw Error(file.string() + ": image size does not match " + std::to_string(width) + "x" +
                         std::to_string(height) + "x" + std::to_string(channels));
         }
-        write(file, width, height, channels == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB, 8, pixels.data(),
+        write(file,
+              width,
+              height,
+              channels == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB,
+              8,
+              pixels.data(),
               static_cast<std::size_t>(width * channels));
     }
 
@@ -63,7 +77,12 @@ namespace kestrel::sim {
             throw Error(file.string() + ": image size does not match " + std::to_string(width) + "x" +
                         std::to_string(height));
         }
-        write(file, width, height, PNG_COLOR_TYPE_GRAY, 16, reinterpret_cast<const std::uint8_t*>(pixels.data()),
+        write(file,
+              width,
+              height,
+              PNG_COLOR_TYPE_GRAY,
+              16,
+              reinterpret_cast<const std::uint8_t*>(pixels.data()),
               static_cast<std::size_t>(width) * 2);
     }
 

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "kestrel/sim/Renderer.hpp"
 
-#include <GL/osmesa.h>
-
 #include <cmath>
 #include <cstring>
 #include <limits>
+
+#include <GL/osmesa.h>
 
 #include <mujoco/mujoco.h>
 
@@ -150,7 +150,7 @@ namespace kestrel::sim {
 
         // one pass of a fixed camera into the scratch buffers (rows bottom-up, as OpenGL reads them)
         void pass(int camera_id, int width, int height, bool segment, bool want_rgb, bool want_depth) {
-            camera.fixedcamid = camera_id;
+            camera.fixedcamid           = camera_id;
             option.geomgroup[NET_GROUP] = segment ? 0 : 1;
             mjv_updateScene(world.model(), world.data(), &option, nullptr, &camera, mjCAT_ALL, &scene);
             scene.flags[mjRND_SEGMENT] = segment ? 1 : 0;
@@ -166,7 +166,10 @@ namespace kestrel::sim {
                            &context);
         }
 
-        static void flip_rgb(const std::vector<unsigned char>& from, int width, int height, std::vector<std::uint8_t>& to) {
+        static void flip_rgb(const std::vector<unsigned char>& from,
+                             int width,
+                             int height,
+                             std::vector<std::uint8_t>& to) {
             to.resize(static_cast<std::size_t>(width * height * 3));
             const auto row = static_cast<std::size_t>(width * 3);
             for (int j = 0; j < height; ++j) {
@@ -188,10 +191,10 @@ namespace kestrel::sim {
         const auto& lens = r.world.description().robot.lens;
         const int w = lens.width, h = lens.height;
         CameraFrame frame;
-        frame.width  = w;
-        frame.height = h;
-        frame.time   = r.world.time();
-        frame.Hfc    = r.world.Hfc(robot);
+        frame.width   = w;
+        frame.height  = h;
+        frame.time    = r.world.time();
+        frame.Hfc     = r.world.Hfc(robot);
         const int cam = r.world.camera_id(robot);
 
         if (channels.rgb) {
@@ -204,11 +207,11 @@ namespace kestrel::sim {
 
         // segmentation pass: each pixel's colour is the scene geom index + 1, and its depth is the surface's
         r.pass(cam, w, h, true, true, true);
-        const mjModel* m   = r.world.model();
-        const double near  = m->vis.map.znear * m->stat.extent;
-        const double far   = m->vis.map.zfar * m->stat.extent;
-        const auto& labels = r.world.geom_labels();
-        const Eigen::Matrix3f Rfc = frame.Hfc.linear().cast<float>();
+        const mjModel* m           = r.world.model();
+        const double near          = m->vis.map.znear * m->stat.extent;
+        const double far           = m->vis.map.zfar * m->stat.extent;
+        const auto& labels         = r.world.geom_labels();
+        const Eigen::Matrix3f Rfc  = frame.Hfc.linear().cast<float>();
         const Eigen::Vector3d rCFf = frame.Hfc.translation();
         if (channels.labels) {
             frame.labels.assign(static_cast<std::size_t>(w * h), static_cast<std::uint8_t>(Label::ENVIRONMENT));
@@ -219,19 +222,19 @@ namespace kestrel::sim {
         for (int j = 0; j < h; ++j) {
             const int gl_row = h - 1 - j;
             for (int i = 0; i < w; ++i) {
-                const auto src = static_cast<std::size_t>(gl_row * w + i);
-                const auto dst = static_cast<std::size_t>(j * w + i);
+                const auto src         = static_cast<std::size_t>(gl_row * w + i);
+                const auto dst         = static_cast<std::size_t>(j * w + i);
                 const unsigned char* c = &r.rgb_scratch[3 * src];
                 const int segid        = c[0] + 256 * c[1] + 65536 * c[2] - 1;
                 if (segid < 0 || segid >= r.scene.ngeom) {
                     continue;  // background
                 }
-                const mjvGeom& g = r.scene.geoms[segid];
+                const mjvGeom& g            = r.scene.geoms[segid];
                 const Eigen::Vector3f& uPCc = r.rays[dst];
                 if (channels.depth) {
                     // linearise the z-buffer, then convert depth along the optical axis to distance along the ray
-                    const double d = r.depth_scratch[src];
-                    const double z = near * far / (far - d * (far - near));
+                    const double d   = r.depth_scratch[src];
+                    const double z   = near * far / (far - d * (far - near));
                     frame.depth[dst] = static_cast<float>(z / uPCc.x());
                 }
                 if (!channels.labels || g.objtype != mjOBJ_GEOM || g.objid < 0) {
@@ -242,7 +245,7 @@ namespace kestrel::sim {
                     // exact line labels: intersect the pixel's ray with the ground and test the field model
                     const Eigen::Vector3f uPCf = Rfc * uPCc;
                     if (uPCf.z() < -1e-6F) {
-                        const double t         = -rCFf.z() / uPCf.z();
+                        const double t          = -rCFf.z() / uPCf.z();
                         const Eigen::Vector2d p = rCFf.head<2>() + t * uPCf.head<2>().cast<double>();
                         label                   = r.lines.on_line(p) ? Label::LINE : Label::FIELD;
                     }

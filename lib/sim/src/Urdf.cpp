@@ -37,12 +37,14 @@ namespace kestrel::sim {
         }
 
         // URDF rpy are fixed-axis roll, pitch, yaw: R = Rz(yaw) Ry(pitch) Rx(roll)
-        Eigen::Isometry3d origin(const tinyxml2::XMLElement* parent, const std::string& source, const std::string& where) {
+        Eigen::Isometry3d origin(const tinyxml2::XMLElement* parent,
+                                 const std::string& source,
+                                 const std::string& where) {
             const auto* o             = parent->FirstChildElement("origin");
             const Eigen::Vector3d xyz = triple(o, "xyz", Eigen::Vector3d::Zero(), source, where + "/origin");
             const Eigen::Vector3d rpy = triple(o, "rpy", Eigen::Vector3d::Zero(), source, where + "/origin");
             Eigen::Isometry3d H       = Eigen::Isometry3d::Identity();
-            H.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+            H.linear()                = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
                           Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
                           Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
                              .toRotationMatrix();
@@ -115,14 +117,11 @@ namespace kestrel::sim {
             const std::string type  = e->Attribute("type") == nullptr ? "" : e->Attribute("type");
             if (type == "revolute") {
                 joint.type = UrdfJointType::REVOLUTE;
-            }
-            else if (type == "continuous") {
+            } else if (type == "continuous") {
                 joint.type = UrdfJointType::CONTINUOUS;
-            }
-            else if (type == "fixed") {
+            } else if (type == "fixed") {
                 joint.type = UrdfJointType::FIXED;
-            }
-            else {
+            } else {
                 fail(source, where, "unsupported joint type '" + type + "' (expected revolute, continuous or fixed)");
             }
             const auto* parent = e->FirstChildElement("parent");
@@ -136,8 +135,7 @@ namespace kestrel::sim {
             joint.Hpc    = origin(e, source, where);
             if (const auto* axis = e->FirstChildElement("axis")) {
                 joint.axis = triple(axis, "xyz", Eigen::Vector3d::UnitX(), source, where + "/axis");
-            }
-            else {
+            } else {
                 joint.axis = Eigen::Vector3d::UnitX();  // the URDF default
             }
             if (joint.axis.norm() < 1e-9) {

@@ -14,12 +14,12 @@
 namespace kestrel::sim {
 
     struct World::RobotIndex {
-        int root_body  = -1;
-        int root_qpos  = -1;
-        int root_dof   = -1;
-        int camera     = -1;
-        int accel_adr  = -1;
-        int gyro_adr   = -1;
+        int root_body = -1;
+        int root_qpos = -1;
+        int root_dof  = -1;
+        int camera    = -1;
+        int accel_adr = -1;
+        int gyro_adr  = -1;
         std::array<int, 8> touch_adr{};
         std::array<int, 2> sole_body{};
         std::array<int, 8> touch_site{};
@@ -87,7 +87,7 @@ namespace kestrel::sim {
         const auto& spec = description_.robot;
         for (const auto& p : description_.robots) {
             RobotIndex r;
-            r.root_body = id_of(model_, mjOBJ_BODY, p.prefix + spec.urdf.root, "body");
+            r.root_body          = id_of(model_, mjOBJ_BODY, p.prefix + spec.urdf.root, "body");
             const int root_joint = id_of(model_, mjOBJ_JOINT, p.prefix + "root", "joint");
             r.root_qpos          = model_->jnt_qposadr[root_joint];
             r.root_dof           = model_->jnt_dofadr[root_joint];
@@ -125,16 +125,14 @@ namespace kestrel::sim {
         // label of every geom: by name for the field furniture, by owning robot for the rest
         geom_labels_.assign(static_cast<std::size_t>(model_->ngeom), Label::ENVIRONMENT);
         for (int g = 0; g < model_->ngeom; ++g) {
-            const char* n    = mj_id2name(model_, mjOBJ_GEOM, g);
+            const char* n          = mj_id2name(model_, mjOBJ_GEOM, g);
             const std::string name = n == nullptr ? "" : n;
             auto& label            = geom_labels_[static_cast<std::size_t>(g)];
             if (g == floor_geom_) {
                 label = Label::FIELD;
-            }
-            else if (name == "ball") {
+            } else if (name == "ball") {
                 label = Label::BALL;
-            }
-            else if (name.rfind("goal_", 0) == 0) {
+            } else if (name.rfind("goal_", 0) == 0) {
                 label = Label::GOAL;
             }
             const int root = model_->body_rootid[model_->geom_bodyid[g]];
@@ -156,9 +154,13 @@ namespace kestrel::sim {
         }
     }
 
-    mjData_* World::data() const { return data_; }
+    mjData_* World::data() const {
+        return data_;
+    }
 
-    int World::robot_count() const { return static_cast<int>(robots_.size()); }
+    int World::robot_count() const {
+        return static_cast<int>(robots_.size());
+    }
 
     void World::sync() const {
         if (dirty_) {
@@ -167,7 +169,9 @@ namespace kestrel::sim {
         }
     }
 
-    double World::time() const { return data_->time; }
+    double World::time() const {
+        return data_->time;
+    }
 
     void World::step(int steps) {
         for (int i = 0; i < steps; ++i) {
@@ -181,11 +185,11 @@ namespace kestrel::sim {
         const auto& p = description_.robot.servos.at(static_cast<std::size_t>(servo)).parameters;
         const int a   = r.actuator[static_cast<std::size_t>(servo)];
         // gain scales the PD; torque off zeroes it so only passive damping and friction act
-        const double gain = target.torque_enabled ? std::clamp(target.gain, 0.0, 1.0) : 0.0;
+        const double gain                         = target.torque_enabled ? std::clamp(target.gain, 0.0, 1.0) : 0.0;
         model_->actuator_gainprm[a * mjNGAIN]     = gain * p.kp;
         model_->actuator_biasprm[a * mjNBIAS + 1] = -gain * p.kp;
         model_->actuator_biasprm[a * mjNBIAS + 2] = -gain * p.kd;
-        data_->ctrl[a] = target.position + noise_->gaussian(description_.noise.servo_target);
+        data_->ctrl[a]                            = target.position + noise_->gaussian(description_.noise.servo_target);
     }
 
     void World::set_servo_positions(int robot, std::span<const double> positions) {
@@ -258,9 +262,13 @@ namespace kestrel::sim {
         return q;
     }
 
-    Eigen::Vector3d World::rBFf() const { return Eigen::Map<const Eigen::Vector3d>(data_->qpos + ball_qpos_); }
+    Eigen::Vector3d World::rBFf() const {
+        return Eigen::Map<const Eigen::Vector3d>(data_->qpos + ball_qpos_);
+    }
 
-    Eigen::Vector3d World::vBf() const { return Eigen::Map<const Eigen::Vector3d>(data_->qvel + ball_dof_); }
+    Eigen::Vector3d World::vBf() const {
+        return Eigen::Map<const Eigen::Vector3d>(data_->qvel + ball_dof_);
+    }
 
     std::vector<Contact> World::contacts() const {
         sync();
@@ -279,7 +287,9 @@ namespace kestrel::sim {
         return out;
     }
 
-    int World::camera_id(int robot) const { return robots_.at(static_cast<std::size_t>(robot)).camera; }
+    int World::camera_id(int robot) const {
+        return robots_.at(static_cast<std::size_t>(robot)).camera;
+    }
 
     void World::apply_placement(int robot, const Eigen::Isometry3d& Hft, std::span<const double> joints) {
         const auto& r = robots_.at(static_cast<std::size_t>(robot));
@@ -313,10 +323,11 @@ namespace kestrel::sim {
         mj_kinematics(model_, data_);
         const auto soles        = std::array{body_pose(data_, r.sole_body[0]), body_pose(data_, r.sole_body[1])};
         const Eigen::Vector3d z = (soles[0].linear().col(2) + soles[1].linear().col(2)).normalized();
-        const Eigen::Matrix3d level = Eigen::Quaterniond::FromTwoVectors(z, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-        Eigen::Isometry3d Hft       = body_pose(data_, r.root_body);
-        Hft.linear()                = level * Hft.linear();
-        std::vector<double> joints  = joint_positions(robot);
+        const Eigen::Matrix3d level =
+            Eigen::Quaterniond::FromTwoVectors(z, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        Eigen::Isometry3d Hft      = body_pose(data_, r.root_body);
+        Hft.linear()               = level * Hft.linear();
+        std::vector<double> joints = joint_positions(robot);
         apply_placement(robot, Hft, joints);
         mj_kinematics(model_, data_);
         double lowest = 1e9;
@@ -336,8 +347,7 @@ namespace kestrel::sim {
         // hold the pose it was placed in
         if (!joints.empty()) {
             set_servo_positions(robot, joints);
-        }
-        else {
+        } else {
             const std::vector<double> zero(robots_[static_cast<std::size_t>(robot)].qpos.size(), 0.0);
             set_servo_positions(robot, zero);
         }

@@ -20,9 +20,9 @@ namespace kestrel::sim::test {
 
 }  // namespace kestrel::sim::test
 
-#define KESTREL_NUGUS_OR_SKIP(var)                                                                  \
-    const auto var##_found = ::kestrel::sim::test::nugus_urdf();                                    \
-    if (!var##_found) {                                                                             \
+#define KESTREL_NUGUS_OR_SKIP(var)                                                                      \
+    const auto var##_found = ::kestrel::sim::test::nugus_urdf();                                        \
+    if (!var##_found) {                                                                                 \
         GTEST_SKIP() << "no NUgus URDF: neither robot/nugus/nugus.urdf nor ../shared/reference exists"; \
-    }                                                                                               \
+    }                                                                                                   \
     const std::filesystem::path var = *var##_found

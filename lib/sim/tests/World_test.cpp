@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "kestrel/sim/World.hpp"
 
+#include <cmath>
 #include <cstring>
+#include <fstream>
 
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
 #include "TestRobot.hpp"
 #include "kestrel/sim/Error.hpp"
@@ -19,27 +22,242 @@ namespace kestrel::sim {
             return w;
         }
 
+        // the whole simulated state, for bitwise comparison
+        std::vector<double> state(const World& world) {
+            const mjModel* m = world.model();
+            const mjData* d  = world.data();
+            std::vector<double> s(d->qpos, d->qpos + m->nq);
+            s.insert(s.end(), d->qvel, d->qvel + m->nv);
+            s.push_back(d->time);
+            return s;
+        }
+
+        // a gentle arm and head motion so the trajectory is not trivial
+        void wave(World& world, int steps) {
+            auto pose = nugus_stand_pose();
+            for (int i = 0; i < steps; ++i) {
+                if (i % 5 == 0) {
+                    const double t = world.time();
+                    pose[0]        = 1.71 + 0.5 * std::sin(2.0 * t);
+                    pose[18]       = 0.4 * std::sin(1.3 * t);
+                    world.set_servo_positions(0, pose);
+                }
+                world.step();
+            }
+        }
+
         TEST(World, StandsThirtySeconds) {
             KESTREL_NUGUS_OR_SKIP(urdf);
             World world(one_robot(urdf));
             const double target = world.Hft(0).translation().z();
-            double lowest = 1e9, highest = -1e9;
+            double lowest = 1e9, highest = -1e9, min_up = 1.0;
             for (int i = 0; i < 15000; ++i) {
                 world.step();
                 if (i % 50 == 0) {
-                    const double z = world.Hft(0).translation().z();
-                    lowest         = std::min(lowest, z);
-                    highest        = std::max(highest, z);
+                    const Eigen::Isometry3d H = world.Hft(0);
+                    lowest                    = std::min(lowest, H.translation().z());
+                    highest                   = std::max(highest, H.translation().z());
+                    min_up                    = std::min(min_up, H.linear()(2, 2));
                 }
             }
             EXPECT_NEAR(world.time(), 30.0, 1e-9);
-            const Eigen::Isometry3d Hft = world.Hft(0);
-            std::cout << "target " << target << " final " << Hft.translation().transpose() << " range " << lowest
-                      << " " << highest << "\n";
-            EXPECT_NEAR(Hft.translation().z(), target, 0.01);
+            // the torso never leaves +-1 cm of the height it was placed at, and stays upright
             EXPECT_GT(lowest, target - 0.01);
             EXPECT_LT(highest, target + 0.01);
-            EXPECT_GT(Hft.linear()(2, 2), 0.9);  // torso z axis still up
+            EXPECT_NEAR(world.Hft(0).translation().z(), target, 0.01);
+            EXPECT_GT(min_up, 0.95);
+            // and it has not wandered
+            EXPECT_LT((world.Hft(0).translation().head<2>() - Eigen::Vector2d(-1.0, 0.5)).norm(), 0.02);
+        }
+
+        TEST(World, SameSeedSameStepsIdenticalTrajectories) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            auto description                 = one_robot(urdf);
+            description.seed                 = 42;
+            description.noise.servo_target   = 0.01;
+            description.noise.joint_position = 0.002;
+            description.noise.accelerometer  = 0.1;
+            World a(description), b(description);
+            a.place_ball({0.5, 0.0, 0.075}, {-1.0, 0.3, 0.0});
+            b.place_ball({0.5, 0.0, 0.075}, {-1.0, 0.3, 0.0});
+            for (int k = 0; k < 5; ++k) {
+                wave(a, 200);
+                wave(b, 200);
+                const auto sa = state(a), sb = state(b);
+                ASSERT_EQ(sa.size(), sb.size());
+                EXPECT_EQ(std::memcmp(sa.data(), sb.data(), sa.size() * sizeof(double)), 0) << "after " << a.time();
+                const auto ra = a.read_sensors(0), rb = b.read_sensors(0);
+                EXPECT_EQ(ra.joint_position, rb.joint_position);
+                EXPECT_EQ(ra.accelerometer, rb.accelerometer);
+            }
+            // reset replays the same run
+            const auto end = state(a);
+            a.reset();
+            a.place_ball({0.5, 0.0, 0.075}, {-1.0, 0.3, 0.0});
+            for (int k = 0; k < 5; ++k) {
+                wave(a, 200);
+                a.read_sensors(0);
+            }
+            const auto again = state(a);
+            EXPECT_EQ(std::memcmp(end.data(), again.data(), end.size() * sizeof(double)), 0);
+        }
+
+        TEST(World, SeedChangesTheNoise) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            auto description                = one_robot(urdf);
+            description.noise.accelerometer = 0.1;
+            World a(description);
+            description.seed = 1;
+            World b(description);
+            EXPECT_NE(a.read_sensors(0).accelerometer, b.read_sensors(0).accelerometer);
+        }
+
+        TEST(World, SensorsOfAStandingRobot) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            World world(one_robot(urdf));
+            world.step(1000);
+            const RawSensors s = world.read_sensors(0);
+            EXPECT_NEAR(s.time, 2.0, 1e-9);
+            // specific force: +g along world z, seen in the torso frame
+            const Eigen::Vector3d g_t = world.Hft(0).linear().transpose() * Eigen::Vector3d(0, 0, 9.81);
+            EXPECT_LT((s.accelerometer - g_t).norm(), 0.1);
+            EXPECT_LT(s.gyroscope.norm(), 0.05);
+            // the feet carry the robot's weight
+            double total = 0.0, left = 0.0;
+            for (std::size_t i = 0; i < 8; ++i) {
+                EXPECT_GE(s.foot_touch[i], 0.0);
+                total += s.foot_touch[i];
+                left += i < 4 ? s.foot_touch[i] : 0.0;
+            }
+            EXPECT_NEAR(total, 6.681 * 9.81, 0.05 * 6.681 * 9.81);
+            EXPECT_GT(left, 0.3 * total);
+            // encoder readings are whole counts near the true angle
+            const auto q = world.joint_positions(0);
+            for (std::size_t j = 0; j < q.size(); ++j) {
+                const double counts = s.joint_position[j] / world.description().robot.encoder_resolution;
+                EXPECT_NEAR(counts, std::round(counts), 1e-6);
+                EXPECT_LE(std::abs(s.joint_position[j] - q[j]),
+                          0.5 * world.description().robot.encoder_resolution + 1e-12);
+            }
+            // ground truth contacts: only the feet (and the ball) touch the floor
+            for (const auto& c : world.contacts()) {
+                if (c.geom1 == "ball" || c.geom2 == "ball") {
+                    continue;
+                }
+                const bool feet = (c.geom1 == "floor" && c.geom2.find("_foot_box") != std::string::npos) ||
+                                  (c.geom2 == "floor" && c.geom1.find("_foot_box") != std::string::npos);
+                EXPECT_TRUE(feet) << c.geom1 << " / " << c.geom2;
+            }
+        }
+
+        TEST(World, TorqueOffIsLimp) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            World world(one_robot(urdf));
+            for (int s = 0; s < world.servo_count(); ++s) {
+                world.set_servo(0, s, ServoTarget{0.0, 1.0, false});
+            }
+            world.step(1500);
+            EXPECT_LT(world.Hft(0).translation().z(), 0.3);  // collapsed
+        }
+
+        TEST(World, TeleportRobotAndBall) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            World world(one_robot(urdf));
+            world.step(100);
+            world.place_robot(0, Eigen::Vector3d(2.0, -1.0, 1.0), nugus_stand_pose());
+            const Eigen::Isometry3d H = world.Hft(0);
+            EXPECT_NEAR(H.translation().x(), 2.0, 1e-9);
+            EXPECT_NEAR(H.translation().y(), -1.0, 1e-9);
+            // feet flat on the ground
+            for (const auto& s : world.Hfs(0)) {
+                EXPECT_NEAR(s.linear()(2, 2), 1.0, 1e-3);
+                EXPECT_LT(std::abs(s.translation().z()), 0.005);
+            }
+            // a rolling ball slows down on the turf
+            world.place_ball({-2.0, 0.0, 0.075}, {1.5, 0.0, 0.0});
+            world.step(250);
+            const double v = world.vBf().x();
+            EXPECT_GT(v, 0.5);
+            EXPECT_LT(v, 1.5);
+            EXPECT_NEAR(world.rBFf().z(), 0.075, 0.002);
+            world.step(2500);
+            EXPECT_LT(world.vBf().norm(), 0.05);
+        }
+
+        TEST(World, TwoRobotsKeepTheirOwnState) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            auto description = one_robot(urdf);
+            description.robots.push_back({"blue1_", Team::BLUE, Eigen::Vector3d(1.0, -0.5, 3.14), nugus_stand_pose()});
+            World world(description);
+            EXPECT_EQ(world.robot_count(), 2);
+            world.step(250);
+            EXPECT_NEAR(world.Hft(1).translation().x(), 1.0, 0.02);
+            EXPECT_GT(world.Hft(1).translation().z(), 0.4);
+            const Eigen::Vector3d x1 = world.Hft(1).linear().col(0);
+            EXPECT_NEAR(std::atan2(x1.y(), x1.x()), 3.14, 0.02);  // facing -x
+            EXPECT_NEAR(world.Hft(0).translation().x(), -1.0, 0.02);
+        }
+
+        TEST(World, GeomLabels) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            World world(one_robot(urdf));
+            const mjModel* m = world.model();
+            EXPECT_EQ(world.geom_labels()[static_cast<std::size_t>(mj_name2id(m, mjOBJ_GEOM, "ball"))], Label::BALL);
+            EXPECT_EQ(world.geom_labels()[static_cast<std::size_t>(mj_name2id(m, mjOBJ_GEOM, "goal_post_own_left"))],
+                      Label::GOAL);
+            EXPECT_EQ(world.geom_labels()[static_cast<std::size_t>(mj_name2id(m, mjOBJ_GEOM, "net_own_back"))],
+                      Label::ENVIRONMENT);
+            EXPECT_EQ(world.geom_labels()[static_cast<std::size_t>(mj_name2id(m, mjOBJ_GEOM, "red1_torso_box0"))],
+                      Label::ROBOT);
+            EXPECT_EQ(world.geom_labels()[static_cast<std::size_t>(world.floor_geom())], Label::FIELD);
+        }
+
+        TEST(World, BadInputGivesAClearError) {
+            // unknown robot file
+            try {
+                nugus_robot("/nonexistent/nugus.urdf");
+                FAIL();
+            } catch (const Error& e) {
+                EXPECT_NE(std::string(e.what()).find("/nonexistent/nugus.urdf: cannot read robot file"),
+                          std::string::npos);
+            }
+            // impossible field
+            WorldDescription w;
+            w.field.length = -1.0;
+            EXPECT_THROW(World{w}, field::InvalidField);
+        }
+
+        TEST(World, MujocoCompileErrorIsReported) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            auto description = one_robot(urdf);
+            // a servo whose torque range is empty passes our checks but not MuJoCo's compiler
+            description.robot.servos[3].parameters.force_limit = -1.0;
+            try {
+                World world(description);
+                FAIL() << "compiled";
+            } catch (const Error& e) {
+                const std::string what = e.what();
+                EXPECT_NE(what.find("MuJoCo could not compile the generated world"), std::string::npos) << what;
+                EXPECT_NE(what.find("red1_L_SHOULDER_ROLL"), std::string::npos) << what;
+            }
+        }
+
+        TEST(World, NotANugus) {
+            const auto file = std::filesystem::temp_directory_path() / "kestrel_sim_arm.urdf";
+            {
+                std::ofstream out(file);
+                out << "<robot name='arm'><link name='a'/><link name='b'/><joint name='j' type='revolute'>"
+                       "<parent link='a'/><child link='b'/><limit lower='-1' upper='1'/></joint></robot>";
+            }
+            try {
+                nugus_robot(file);
+                FAIL();
+            } catch (const Error& e) {
+                EXPECT_NE(std::string(e.what()).find("not a NUgus: servo R_SHOULDER_PITCH needs joint"),
+                          std::string::npos)
+                    << e.what();
+            }
+            std::filesystem::remove(file);
         }
 
     }  // namespace

@@ -18,11 +18,11 @@ namespace kestrel::sim {
     /// Contact bits: geoms collide when (contype_a & conaffinity_b) || (contype_b & conaffinity_a).
     /// Robots get one bit each, so a robot collides with the floor, the ball, the goals and other robots, never
     /// with itself.
-    inline constexpr int CONTACT_FLOOR      = 1;
-    inline constexpr int CONTACT_BALL       = 2;
-    inline constexpr int CONTACT_GOAL       = 4;
-    inline constexpr int FIRST_ROBOT_BIT    = 3;
-    inline constexpr int MAX_ROBOTS         = 16;
+    inline constexpr int CONTACT_FLOOR   = 1;
+    inline constexpr int CONTACT_BALL    = 2;
+    inline constexpr int CONTACT_GOAL    = 4;
+    inline constexpr int FIRST_ROBOT_BIT = 3;
+    inline constexpr int MAX_ROBOTS      = 16;
     /// geom group of the goal nets: rendered in RGB, left out of the label pass so what is behind a net is seen
     inline constexpr int NET_GROUP = 3;
 

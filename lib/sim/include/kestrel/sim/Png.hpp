@@ -11,11 +11,8 @@
 namespace kestrel::sim {
 
     /// Writes an 8-bit PNG (channels 1 = grey, 3 = RGB), rows top-down. Throws sim::Error naming the file.
-    void write_png(const std::filesystem::path& file,
-                   int width,
-                   int height,
-                   int channels,
-                   std::span<const std::uint8_t> pixels);
+    void write_png(
+        const std::filesystem::path& file, int width, int height, int channels, std::span<const std::uint8_t> pixels);
     /// Writes a 16-bit grey PNG, rows top-down (depth in millimetres).
     void write_png16(const std::filesystem::path& file, int width, int height, std::span<const std::uint16_t> pixels);
 

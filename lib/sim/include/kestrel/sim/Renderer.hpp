@@ -14,9 +14,9 @@ namespace kestrel::sim {
     /// One rendered camera frame. Pixel (i, j) is column i from the left, row j from the top, stored row-major
     /// at j * width + i (visualmesh::Lens convention: its centre is at continuous (i + 0.5, j + 0.5)).
     struct CameraFrame {
-        int width   = 0;  ///< px
-        int height  = 0;  ///< px
-        double time = 0.0;  ///< s, simulated time at exposure
+        int width             = 0;                              ///< px
+        int height            = 0;                              ///< px
+        double time           = 0.0;                            ///< s, simulated time at exposure
         Eigen::Isometry3d Hfc = Eigen::Isometry3d::Identity();  ///< camera frame {c} in the field frame at exposure
         std::vector<std::uint8_t> rgb;     ///< (height x width x 3) 8-bit RGB; empty when not asked for
         std::vector<std::uint8_t> labels;  ///< (height x width) sim::Label values; empty when not asked for

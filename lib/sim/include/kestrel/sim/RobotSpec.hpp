@@ -33,8 +33,8 @@ namespace kestrel::sim {
 
     /// Everything the world builder needs to know about one kind of robot.
     struct RobotSpec {
-        Urdf urdf;                     ///< kinematic tree, masses and collision boxes
-        std::vector<ServoSpec> servos;  ///< servo order = index in servo targets and sensor readings
+        Urdf urdf;                       ///< kinematic tree, masses and collision boxes
+        std::vector<ServoSpec> servos;   ///< servo order = index in servo targets and sensor readings
         std::string imu_link = "torso";  ///< accelerometer and gyro sit at this link's origin, in its axes
         /// links holding the foot collision boxes (left, right); friction and the touch sensors go on them
         std::array<std::string, 2> foot_links{"left_foot", "right_foot"};

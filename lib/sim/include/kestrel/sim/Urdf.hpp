@@ -19,8 +19,8 @@ namespace kestrel::sim {
     /// A URDF link: mass properties and collision boxes (meshes are not used by the simulator).
     struct UrdfLink {
         std::string name;
-        double mass = 0.0;                                ///< kg
-        Eigen::Vector3d rCLl  = Eigen::Vector3d::Zero();  ///< (m) centre of mass in {l}
+        double mass             = 0.0;                      ///< kg
+        Eigen::Vector3d rCLl    = Eigen::Vector3d::Zero();  ///< (m) centre of mass in {l}
         Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< (kg m^2) about the centre of mass, {l} axes
         std::vector<UrdfBox> boxes;
     };
@@ -35,9 +35,9 @@ namespace kestrel::sim {
         std::string child;
         Eigen::Isometry3d Hpc = Eigen::Isometry3d::Identity();  ///< child frame in the parent link frame
         Eigen::Vector3d axis  = Eigen::Vector3d::UnitZ();       ///< unit axis in the child frame
-        bool limited          = false;                           ///< both lower and upper were given
-        double lower          = 0.0;                             ///< rad
-        double upper          = 0.0;                             ///< rad
+        bool limited          = false;                          ///< both lower and upper were given
+        double lower          = 0.0;                            ///< rad
+        double upper          = 0.0;                            ///< rad
     };
 
     /// A robot's kinematic tree as read from URDF.

@@ -26,7 +26,7 @@ namespace kestrel::sim {
 
     /// One robot's raw sensor readings, of the world's current state.
     struct RawSensors {
-        double time = 0.0;                                       ///< s, simulated
+        double time                   = 0.0;                      ///< s, simulated
         Eigen::Vector3d accelerometer = Eigen::Vector3d::Zero();  ///< (m/s^2) specific force in {t}; +g on z upright
         Eigen::Vector3d gyroscope     = Eigen::Vector3d::Zero();  ///< (rad/s) angular velocity in {t}
         std::vector<double> joint_position;  ///< rad, servo order, quantised to the encoder resolution
@@ -125,8 +125,8 @@ namespace kestrel::sim {
         WorldDescription description_;
         field::FieldModel field_;
         std::string mjcf_;
-        mjModel_* model_ = nullptr;
-        mjData_* data_   = nullptr;
+        mjModel_* model_    = nullptr;
+        mjData_* data_      = nullptr;
         mutable bool dirty_ = true;
         std::vector<RobotIndex> robots_;
         std::vector<Label> geom_labels_;

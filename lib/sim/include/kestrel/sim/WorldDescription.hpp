@@ -19,7 +19,7 @@ namespace kestrel::sim {
         double mass             = 0.2;    ///< kg, a thin shell: inertia 2/3 m r^2
         double sliding_friction = 0.8;    ///< against turf and robots
         /// m, rolling resistance arm: a free-rolling ball slows by about 3/5 g * this / radius (0.7 m/s^2 here)
-        double rolling_friction = 0.009;
+        double rolling_friction  = 0.009;
         double spinning_friction = 0.005;  ///< m
     };
 
@@ -30,7 +30,7 @@ namespace kestrel::sim {
     /// joints, actuators, sensors and camera.
     struct RobotPlacement {
         std::string prefix;  ///< e.g. "red1_"; must be unique and non-empty
-        Team team = Team::RED;
+        Team team            = Team::RED;
         Eigen::Vector3d pose = Eigen::Vector3d::Zero();  ///< (m, m, rad) x, y and yaw of the torso in the field frame
         std::vector<double> joints;  ///< rad, servo order; empty gives the zero pose. Feet are set flat on the ground.
     };
@@ -51,9 +51,9 @@ namespace kestrel::sim {
         Eigen::Vector3d ball_position{0.0, 0.0, 0.075};  ///< (m) initial ball centre in the field frame
         RobotSpec robot{};                               ///< the robot type (when robots is not empty)
         std::vector<RobotPlacement> robots;
-        double timestep          = 0.002;  ///< s, physics step
-        int solver_iterations    = 50;     ///< Newton solver iterations per step
-        std::uint64_t seed       = 0;      ///< seeds all sensor and servo noise
+        double timestep       = 0.002;  ///< s, physics step
+        int solver_iterations = 50;     ///< Newton solver iterations per step
+        std::uint64_t seed    = 0;      ///< seeds all sensor and servo noise
         NoiseDescription noise{};
         int overview_width  = 1280;  ///< px, the overview camera's picture
         int overview_height = 720;   ///< px
