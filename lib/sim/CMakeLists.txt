@@ -38,3 +38,5 @@ kestrel_add_test(sim_mjcf SOURCES tests/Mjcf_test.cpp DEPS kestrel::sim mujoco::
 kestrel_add_test(sim_world SOURCES tests/World_test.cpp DEPS kestrel::sim)
 kestrel_add_test(sim_renderer SOURCES tests/Renderer_test.cpp DEPS kestrel::sim_render)
 kestrel_add_test(sim_png SOURCES tests/Png_test.cpp DEPS kestrel::sim_render PNG::PNG)
+
+kestrel_add_bench(sim SOURCES bench/Sim_bench.cpp DEPS kestrel::sim_render mujoco::mujoco)
