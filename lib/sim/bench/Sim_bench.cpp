@@ -68,7 +68,7 @@ namespace {
         }
         state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
     }
-    BENCHMARK(BM_Physics)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
+    BENCHMARK(BM_Physics)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
 
     // the peer: MuJoCo's own mj_step loop on the same compiled model, no sensors read
     void BM_Physics_MujocoPeer(benchmark::State& state) {
@@ -88,7 +88,7 @@ namespace {
         }
         state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
     }
-    BENCHMARK(BM_Physics_MujocoPeer)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
+    BENCHMARK(BM_Physics_MujocoPeer)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
 
     void render(benchmark::State& state, const Channels& channels) {
         auto world = world_with(1, state);
@@ -148,8 +148,8 @@ namespace {
         void Finalize() override {
             ConsoleReporter::Finalize();
             for (const int n : {1, 2, 4}) {
-                const auto ours = factors_.find("BM_Physics/" + std::to_string(n) + "/real_time");
-                const auto peer = factors_.find("BM_Physics_MujocoPeer/" + std::to_string(n) + "/real_time");
+                const auto ours = factors_.find("BM_Physics/" + std::to_string(n) + "");
+                const auto peer = factors_.find("BM_Physics_MujocoPeer/" + std::to_string(n) + "");
                 if (ours != factors_.end() && peer != factors_.end() && peer->second > 0.0) {
                     std::printf("robots %d: World %.1fx real time, bare mj_step %.1fx, ratio World/MuJoCo %.2f\n",
                                 n,
