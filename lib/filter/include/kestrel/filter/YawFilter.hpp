@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+namespace kestrel::filter {
+
+    /// Gains of the yaw complementary filter (state_estimation.md 1.5).
+    struct YawFilterConfig {
+        double alpha    = 0.01;   ///< weight of the kinematic yaw per update (low-pass on kinematics)
+        double beta     = 0.005;  ///< gyro-bias learning rate per update
+        double max_bias = 0.1;    ///< rad/s, clamp on the learned gyro bias
+    };
+
+    /// Heading from the gyro (high-pass) and from leg kinematics (low-pass), with online gyro-bias learning.
+    /// Kinematic yaw is unbiased over many steps but noisy within a step; the gyro is smooth but drifts.
+    class YawFilter {
+    public:
+        explicit YawFilter(const YawFilterConfig& config = {}) : config_(config) {}
+
+        /// Sets yaw (rad) and the kinematic reference, clears the bias.
+        void reset(double yaw, double kinematic_yaw);
+        /// dt s, gyro z rate rad/s, kinematic yaw rad. With `gyro_only` (fallen) the kinematics are ignored.
+        void update(double dt, double gyro_z, double kinematic_yaw, bool gyro_only = false);
+
+        [[nodiscard]] double yaw() const { return yaw_; }
+        [[nodiscard]] double bias() const { return bias_; }
+
+    private:
+        YawFilterConfig config_;
+        double yaw_                = 0.0;
+        double bias_               = 0.0;
+        double previous_kinematic_ = 0.0;
+        bool initialised_          = false;
+    };
+
+}  // namespace kestrel::filter
