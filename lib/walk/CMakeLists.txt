@@ -6,3 +6,7 @@ kestrel_add_library(walk SOURCES src/WalkConfig.cpp src/VelocityLimiter.cpp src/
 kestrel_add_test(walk_WalkConfig SOURCES tests/WalkConfig_test.cpp DEPS kestrel::walk)
 kestrel_add_test(walk_VelocityLimiter SOURCES tests/VelocityLimiter_test.cpp DEPS kestrel::walk)
 kestrel_add_test(walk_WalkGenerator SOURCES tests/WalkGenerator_test.cpp DEPS kestrel::walk)
+
+# the YAML reader of WalkConfig, kept apart so lib/walk itself has no YAML dependency
+kestrel_add_library(walk_config SOURCES src/WalkConfig_config.cpp PUBLIC kestrel::walk PRIVATE kestrel::config)
+kestrel_add_test(walk_WalkConfig_config SOURCES tests/WalkConfig_config_test.cpp DEPS kestrel::walk_config kestrel::config)
