@@ -11,6 +11,11 @@ namespace kestrel::filter {
     /// position follows from it through leg kinematics and the IMU attitude, and the anchor jumps to the other
     /// foot when the planted phase changes to it (never on DOUBLE). The new anchor is flattened onto the ground
     /// (z = 0, level) so kinematic height and tilt errors cannot build up step after step.
+    ///
+    /// The new foot's world pose is taken while both feet were down (the DOUBLE tick where the soles were most
+    /// nearly level), not at the moment single support is detected: by then the old foot has already started
+    /// to move, and carrying the anchor through it would lose that motion every step (with a 1 cm foot-lift
+    /// threshold, about 15 % of the distance walked).
     class AnchorOdometry {
     public:
         AnchorOdometry() = default;
@@ -38,10 +43,13 @@ namespace kestrel::filter {
         [[nodiscard]] long switches() const { return switches_; }
 
     private:
-        Eigen::Isometry3d Hwp_ = Eigen::Isometry3d::Identity();
-        Eigen::Isometry3d Hwt_ = Eigen::Isometry3d::Identity();
-        bool left_anchor_      = true;
-        long switches_         = 0;
+        Eigen::Isometry3d Hwp_       = Eigen::Isometry3d::Identity();
+        Eigen::Isometry3d Hwt_       = Eigen::Isometry3d::Identity();
+        bool left_anchor_            = true;
+        long switches_               = 0;
+        bool has_candidate_          = false;  ///< a DOUBLE-support snapshot of the other foot exists
+        double candidate_dz_         = 0.0;    ///< m, height difference of the soles at that snapshot
+        Eigen::Isometry3d candidate_ = Eigen::Isometry3d::Identity();  ///< the other foot in the world (flat)
     };
 
 }  // namespace kestrel::filter

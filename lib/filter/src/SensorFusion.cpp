@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: MIT
+#include "kestrel/filter/SensorFusion.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "kestrel/math/Rotation.hpp"
+
+namespace kestrel::filter {
+
+    SensorFusion::SensorFusion(const SensorFusionConfig& config)
+        : config_(config), mahony_(config.mahony), yaw_(config.yaw), foot_down_(config.foot_down), fall_(config.fall) {}
+
+    void SensorFusion::reset() {
+        mahony_.reset();
+        foot_down_.reset();
+        fall_.reset();
+        velocity_.setZero();
+        started_ = false;
+    }
+
+    Eigen::Isometry3d SensorFusion::Hwr() const {
+        return math::flatten_to_ground(Hwt());
+    }
+
+    void SensorFusion::update(const SensorFusionInput& in) {
+        if (!started_ && in.accelerometer.norm() > 1e-6) {
+            // cold start: roll and pitch straight from gravity, so the filter does not spend seconds converging
+            const Eigen::Vector3d& a = in.accelerometer;
+            const double roll        = std::atan2(a.y(), a.z());
+            const double pitch       = std::atan2(-a.x(), std::hypot(a.y(), a.z()));
+            mahony_.reset(Eigen::Quaterniond(math::rpy_to_rotation({roll, pitch, 0.0})));
+        }
+        // attitude: trust gravity more while standing still
+        const double kp = in.quasi_static ? config_.mahony.kp_standing : config_.mahony.kp_dynamic;
+        mahony_.update(in.dt, in.accelerometer, in.gyroscope, kp);
+        const Eigen::Vector3d rpy = math::rotation_to_rpy(mahony_.Rwt().toRotationMatrix());
+        const Balance balance     = fall_.update(in.dt, mahony_.Rwt().toRotationMatrix());
+        const bool fallen         = balance != Balance::UPRIGHT;
+
+        foot_down_.update(in.dt, in.foot_load, in.Htl, in.Htr);
+
+        if (!started_) {
+            // first tick: anchor on the lower sole, the torso above the origin, heading zero
+            const bool left              = in.Htl.translation().z() <= in.Htr.translation().z();
+            const Eigen::Isometry3d& Hta = left ? in.Htl : in.Htr;
+            const Eigen::Matrix3d Rwt    = math::rpy_to_rotation({rpy.x(), rpy.y(), 0.0});
+            Eigen::Isometry3d Hwa        = Eigen::Isometry3d::Identity();
+            Hwa.translation()            = Rwt * Hta.translation();
+            Hwa.linear()                 = Rwt * Hta.linear();
+            odometry_.reset(Hwa, left);
+            yaw_.reset(0.0, odometry_.kinematic_yaw(in.Htl, in.Htr));
+            started_ = true;
+        }
+
+        // heading: gyro rate about world z fused with the anchor's kinematic heading
+        const Eigen::Vector3d world_rate = mahony_.Rwt() * in.gyroscope;
+        yaw_.update(in.dt, world_rate.z(), odometry_.kinematic_yaw(in.Htl, in.Htr), fallen);
+        const Eigen::Matrix3d Rwt = math::rpy_to_rotation({rpy.x(), rpy.y(), yaw_.yaw()});
+
+        const Eigen::Vector3d before = odometry_.Hwt().translation();
+        odometry_.update(foot_down_.phase(), in.Htl, in.Htr, Rwt, fallen);
+
+        // velocity: low-passed finite difference, zero while fallen
+        if (fallen || !(in.dt > 0.0)) {
+            velocity_.setZero();
+        } else {
+            const Eigen::Vector3d raw = (odometry_.Hwt().translation() - before) / in.dt;
+            for (int i = 0; i < 2; ++i) {
+                const double a = std::min(1.0, in.dt / config_.velocity_time_constant[i]);
+                velocity_[i]   = a * raw[i] + (1.0 - a) * velocity_[i];
+            }
+            velocity_.z() = raw.z();
+        }
+        previous_position_ = odometry_.Hwt().translation();
+    }
+
+}  // namespace kestrel::filter
