@@ -10,3 +10,11 @@ kestrel_add_test(walk_WalkGenerator SOURCES tests/WalkGenerator_test.cpp DEPS ke
 # the YAML reader of WalkConfig, kept apart so lib/walk itself has no YAML dependency
 kestrel_add_library(walk_config SOURCES src/WalkConfig_config.cpp PUBLIC kestrel::walk PRIVATE kestrel::config)
 kestrel_add_test(walk_WalkConfig_config SOURCES tests/WalkConfig_config_test.cpp DEPS kestrel::walk_config kestrel::config)
+
+# walk -> joints: both legs' IK per tick through lib/kinematics
+kestrel_add_library(walk_ik SOURCES src/LegSolver.cpp PUBLIC kestrel::walk PRIVATE kestrel::kinematics)
+kestrel_add_test(walk_LegSolver SOURCES tests/LegSolver_test.cpp DEPS kestrel::walk_ik kestrel::kinematics kestrel::nugus)
+
+# scenario tests: the walk on the simulated NUgus (lib/sim), no runtime
+kestrel_add_test(walk_scenarios SOURCES tests/WalkScenario_test.cpp
+                 DEPS kestrel::walk_ik kestrel::kinematics kestrel::nugus kestrel::sim kestrel::filter)
