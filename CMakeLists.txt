@@ -27,13 +27,13 @@ set(KESTREL_SUBDIRS framework message director)
 foreach(parent lib module/input module/platform module/actuation module/skill module/planning module/strategy
         module/purpose module/vision module/localisation module/network module/support module/output robot roles
         tools)
-    file(GLOB children LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/${parent}/*)
+    # CONFIGURE_DEPENDS: a folder that gains a CMakeLists.txt joins the next build without a manual re-configure
+    file(GLOB children CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${parent}/*/CMakeLists.txt)
     list(SORT children)
     foreach(child ${children})
-        if(EXISTS ${child}/CMakeLists.txt)
-            file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR} ${child})
-            list(APPEND KESTREL_SUBDIRS ${rel})
-        endif()
+        get_filename_component(child_dir ${child} DIRECTORY)
+        file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR} ${child_dir})
+        list(APPEND KESTREL_SUBDIRS ${rel})
     endforeach()
     if(EXISTS ${CMAKE_SOURCE_DIR}/${parent}/CMakeLists.txt)
         list(APPEND KESTREL_SUBDIRS ${parent})
