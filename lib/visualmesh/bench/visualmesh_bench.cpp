@@ -281,14 +281,13 @@ int main(int argc, char** argv) {
     // fast engine against the reference engine measured in the same run: wall clock, the calling thread's CPU time
     // per frame (robust when other processes share the cores), and the fastest single frame
     const std::string best = kestrel::visualmesh::to_string(kestrel::visualmesh::best_isa());
-    std::printf("\n%-30s %-22s %10s %10s %10s %9s %9s\n",
+    std::printf("\n%-30s %-22s %10s %10s %10s %10s\n",
                 "camera/network",
                 "engine",
                 "wall fps",
                 "cpu ms",
                 "best ms",
-                "x ref cpu",
-                "x ref best");
+                "x ref cpu");
     for (const char* cam : {"rect640x480", "equisolid1280x1024"}) {
         for (const char* net : {" nubots13", " narrow9"}) {
             const std::string base = std::string(cam) + net;
@@ -303,14 +302,13 @@ int main(int argc, char** argv) {
                 if (it == r.end()) {
                     continue;
                 }
-                std::printf("%-30s %-22s %10.1f %10.3f %10.3f %9.1f %9.1f\n",
+                std::printf("%-30s %-22s %10.1f %10.3f %10.3f %10.1f\n",
                             base.c_str(),
                             engine.c_str(),
                             it->second.wall_fps,
                             it->second.cpu_ms,
                             it->second.best_ms,
-                            ref->second.cpu_ms / it->second.cpu_ms,
-                            ref->second.best_ms / it->second.best_ms);
+                            ref->second.cpu_ms / it->second.cpu_ms);
             }
         }
     }
