@@ -240,6 +240,33 @@ namespace kestrel::visualmesh {
             results()[name] = Result{frames / seconds, cpu_seconds * 1e3 / frames, (fast ? best_wall : best_any) * 1e3};
         }
 
+        // where the dense-layer time goes: 12 SELU layers all 16 wide or all 8 wide, 640x480 camera, one thread
+        void BM_DenseWidth(benchmark::State& state) {
+            const auto width = static_cast<int32_t>(state.range(0));
+            std::mt19937 rng(7);
+            std::vector<ClassInfo> classes;
+            for (int32_t c = 0; c < width; ++c) {
+                classes.push_back({std::string(1, static_cast<char>('a' + c)), {0, 0, 0}});
+            }
+            const MeshSetParams params{BALL, 0.4, 0.6, K, 0.25, MAX_DISTANCE, MeshModel::RING6};
+            const Model model =
+                random_model(params, classes, std::vector<int32_t>(12, width), Activation::SELU, Activation::SELU, rng);
+            FastEngine engine(model, FastEngineOptions{1, best_isa()});
+            const OnScreen& points = setup().points[0];
+            const ImageView image  = image_of(0);
+            engine.run(points, image);
+            double best = 1e9;
+            for (auto _ : state) {
+                benchmark::DoNotOptimize(engine.run(points, image).data());
+                best = std::min(best, engine.timing().layers_cpu);
+            }
+            const double flops               = 2.0 * static_cast<double>(macs_per_point(model)) * (points.size() + 1);
+            state.counters["best_GFLOP/s"]   = flops * 1e-9 / best;
+            state.counters["best_peak_frac"] = flops * 1e-9 / best / setup().peak_gflops;
+            state.SetLabel(std::to_string(width) + " units x 12 layers, " + to_string(best_isa()));
+        }
+        BENCHMARK(BM_DenseWidth)->Arg(16)->Arg(8)->Unit(benchmark::kMillisecond);
+
         void inference_args(benchmark::internal::Benchmark* b) {
             const auto best = static_cast<int64_t>(best_isa());
             for (int c : {0, 1}) {
