@@ -66,7 +66,8 @@ namespace kestrel::visualmesh {
             OnScreen points[2];
             std::vector<uint8_t> pixels[2];
             Model networks[2];
-            double peak_gflops = 0.0;
+            double peak_gflops = 0.0;  // the widest vectors this core has
+            double peak_avx2   = 0.0;  // 8-lane vectors
 
             Setup() {
                 std::mt19937 rng(2026);
@@ -92,7 +93,8 @@ namespace kestrel::visualmesh {
                 // this core's FMA peak, with the widest vectors it has
                 // the best of 20 short runs, so time slices lost to other processes do not lower it
                 for (int run = 0; run < 20; ++run) {
-                    peak_gflops = std::max(peak_gflops, bench::fma_peak_avx2(0.02));
+                    peak_avx2   = std::max(peak_avx2, bench::fma_peak_avx2(0.02));
+                    peak_gflops = std::max(peak_gflops, peak_avx2);
                     if (isa_supported(Isa::AVX512)) {
                         peak_gflops = std::max(peak_gflops, bench::fma_peak_avx512(0.02));
                     }
@@ -300,8 +302,9 @@ int main(int argc, char** argv) {
                 static_cast<long long>(kestrel::visualmesh::macs_per_point(setup().networks[0])),
                 static_cast<long long>(kestrel::visualmesh::parameter_count(setup().networks[0])),
                 static_cast<long long>(kestrel::visualmesh::macs_per_point(setup().networks[1])));
-    std::printf("measured FMA peak of one core: %.1f GFLOP/s; fast engine isa: %s\n",
+    std::printf("measured FMA peak of one core: %.1f GFLOP/s (8-lane: %.1f); fast engine isa: %s\n",
                 setup().peak_gflops,
+                setup().peak_avx2,
                 kestrel::visualmesh::to_string(kestrel::visualmesh::best_isa()));
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
