@@ -211,6 +211,40 @@ namespace kestrel::visualmesh {
             }
         }
 
+        TEST(Mesh, NeighboursGoRoundClockwiseAboutSixtyDegreesApart) {
+            // direction of each slot in the tangent plane at the node: 0 = +azimuth (right), 90 = outward (far)
+            const Mesh mesh(MeshParams{BALL, 1.0, 6.0, 15.0, MeshModel::RING6});
+            double sum[6] = {0, 0, 0, 0, 0, 0};
+            int count     = 0;
+            for (int32_t i = mesh.rings()[4].begin; i < mesh.rings().back().begin; ++i) {
+                const Vec3 u   = ray(mesh, i);
+                const double a = azimuth(u);
+                const Vec3 e_theta{-std::sin(a), std::cos(a), 0.0};
+                // outward: the component of the azimuthal plane's radial direction orthogonal to u
+                const Vec3 radial{std::cos(a), std::sin(a), 0.0};
+                const double along = dot(radial, u);
+                Vec3 e_phi{radial[0] - along * u[0], radial[1] - along * u[1], radial[2] - along * u[2]};
+                const double norm = std::sqrt(dot(e_phi, e_phi));
+                for (double& v : e_phi) {
+                    v /= norm;
+                }
+                for (int s = 0; s < 6; ++s) {
+                    const Vec3 v = ray(mesh, mesh.neighbours(i)[s]);
+                    double deg   = std::atan2(dot(v, e_phi), dot(v, e_theta)) * 180.0 / std::numbers::pi;
+                    if (s == LEFT && deg < 0.0) {
+                        deg += 360.0;  // keep LEFT at +180 rather than -180
+                    }
+                    sum[s] += deg;
+                }
+                ++count;
+            }
+            // measured: LEFT 180.1, FAR_LEFT 114.7, FAR_RIGHT 65.2, RIGHT -0.1, NEAR_RIGHT -64.5, NEAR_LEFT -115.3
+            const double expected[6] = {180.0, 120.0, 60.0, 0.0, -60.0, -120.0};
+            for (int s = 0; s < 6; ++s) {
+                EXPECT_NEAR(sum[s] / count, expected[s], 10.0) << "slot " << s;
+            }
+        }
+
         TEST(Mesh, BuildIsDeterministic) {
             const Mesh a(MeshParams{BALL, 0.7, 5.0, 12.0, MeshModel::RING6});
             const Mesh b(MeshParams{BALL, 0.7, 5.0, 12.0, MeshModel::RING6});
