@@ -240,6 +240,28 @@ namespace kestrel::visualmesh {
             }
         }
 
+        TEST(FastEngine, EmptyFrameGivesOnlyTheNullNode) {
+            // looking at the sky: no points, one null row, the same in both engines
+            OnScreen none;
+            none.neighbours.assign(6, 0);
+            const auto pixels = test_image(64, 48, 3, 16);
+            const ImageView image{pixels.data(), 64, 48, 0, PixelFormat::RGB};
+            std::mt19937 rng(106);
+            const MeshSetParams params{BALL, 0.4, 0.6, 6.0, 0.25, 10.0, MeshModel::RING6};
+            const Model model = random_model(params, CLASSES, {16, 8, 5}, Activation::SELU, Activation::SOFTMAX, rng);
+            ReferenceEngine reference(model);
+            const std::vector<float> expected = reference.run(none, image);
+            ASSERT_EQ(expected.size(), 5U);
+            for (int threads : {1, 2}) {
+                FastEngine fast(model, FastEngineOptions{threads, std::nullopt});
+                const auto got = fast.run(none, image);
+                ASSERT_EQ(got.size(), 5U);
+                for (int c = 0; c < 5; ++c) {
+                    EXPECT_NEAR(got[c], expected[c], 1e-6F);
+                }
+            }
+        }
+
         TEST(FastEngine, RejectsBadOptionsAndFrames) {
             std::mt19937 rng(105);
             const MeshSetParams params{BALL, 0.4, 0.6, 6.0, 0.25, 10.0, MeshModel::RING6};
