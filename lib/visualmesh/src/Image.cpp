@@ -10,6 +10,11 @@ namespace kestrel::visualmesh {
 
         constexpr float INV_255 = 1.0F / 255.0F;
 
+        // an 8-bit sample as a value in [0, 1]
+        float unit(uint8_t v) {
+            return static_cast<float>(v) * INV_255;
+        }
+
         bool is_bayer(PixelFormat f) {
             return f == PixelFormat::BAYER_RGGB || f == PixelFormat::BAYER_GRBG || f == PixelFormat::BAYER_GBRG ||
                    f == PixelFormat::BAYER_BGGR;
@@ -38,23 +43,23 @@ namespace kestrel::visualmesh {
             const uint8_t* row = im.data + static_cast<std::ptrdiff_t>(y) * im.row_bytes();
             switch (im.format) {
                 case PixelFormat::RGB: {
-                    const uint8_t* p = row + 3 * x;
-                    return {p[0] * INV_255, p[1] * INV_255, p[2] * INV_255};
+                    const uint8_t* p = row + static_cast<std::ptrdiff_t>(x) * 3;
+                    return {unit(p[0]), unit(p[1]), unit(p[2])};
                 }
                 case PixelFormat::RGBA: {
-                    const uint8_t* p = row + 4 * x;
-                    return {p[0] * INV_255, p[1] * INV_255, p[2] * INV_255};
+                    const uint8_t* p = row + static_cast<std::ptrdiff_t>(x) * 4;
+                    return {unit(p[0]), unit(p[1]), unit(p[2])};
                 }
                 case PixelFormat::BGR: {
-                    const uint8_t* p = row + 3 * x;
-                    return {p[2] * INV_255, p[1] * INV_255, p[0] * INV_255};
+                    const uint8_t* p = row + static_cast<std::ptrdiff_t>(x) * 3;
+                    return {unit(p[2]), unit(p[1]), unit(p[0])};
                 }
                 case PixelFormat::BGRA: {
-                    const uint8_t* p = row + 4 * x;
-                    return {p[2] * INV_255, p[1] * INV_255, p[0] * INV_255};
+                    const uint8_t* p = row + static_cast<std::ptrdiff_t>(x) * 4;
+                    return {unit(p[2]), unit(p[1]), unit(p[0])};
                 }
                 case PixelFormat::GREY: {
-                    const float v = row[x] * INV_255;
+                    const float v = unit(row[x]);
                     return {v, v, v};
                 }
                 default:
@@ -70,14 +75,14 @@ namespace kestrel::visualmesh {
                     const int xx = mirror(x + dx, im.width);
                     const int c  = bayer_colour(im.format, xx, yy);
                     if (c != own) {
-                        sum[c] += r[xx];
+                        sum[c] += static_cast<float>(r[xx]);
                         ++count[c];
                     }
                 }
             }
             std::array<float, 3> out{};
             for (int c = 0; c < 3; ++c) {
-                out[c] = c == own ? row[x] * INV_255 : sum[c] / static_cast<float>(count[c]) * INV_255;
+                out[c] = c == own ? unit(row[x]) : sum[c] / static_cast<float>(count[c]) * INV_255;
             }
             return out;
         }
@@ -185,12 +190,12 @@ namespace kestrel::visualmesh {
             const std::ptrdiff_t row = image.row_bytes();
             for (std::size_t i = 0; i < pixels.size(); ++i) {
                 const Corners c  = corners(image, pixels[i][0], pixels[i][1]);
-                const uint8_t* a = image.data + c.y0 * row + c.x0 * BPP;
-                const uint8_t* b = image.data + c.y0 * row + c.x1 * BPP;
-                const uint8_t* d = image.data + c.y1 * row + c.x0 * BPP;
-                const uint8_t* e = image.data + c.y1 * row + c.x1 * BPP;
+                const uint8_t* a = image.data + c.y0 * row + static_cast<std::ptrdiff_t>(c.x0) * BPP;
+                const uint8_t* b = image.data + c.y0 * row + static_cast<std::ptrdiff_t>(c.x1) * BPP;
+                const uint8_t* d = image.data + c.y1 * row + static_cast<std::ptrdiff_t>(c.x0) * BPP;
+                const uint8_t* e = image.data + c.y1 * row + static_cast<std::ptrdiff_t>(c.x1) * BPP;
                 const auto rgb   = [](const uint8_t* p) {
-                    return std::array<float, 3>{p[R] * INV_255, p[G] * INV_255, p[B] * INV_255};
+                    return std::array<float, 3>{unit(p[R]), unit(p[G]), unit(p[B])};
                 };
                 const auto v = blend(rgb(a), rgb(b), rgb(d), rgb(e), c.fx, c.fy);
                 float* o     = out + i * static_cast<std::size_t>(out_stride);

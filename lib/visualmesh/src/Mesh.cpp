@@ -195,10 +195,10 @@ namespace kestrel::visualmesh {
                     nb[RIGHT4] = right;
                     if (next != nullptr) {
                         const int64_t q = next->size;
-                        nb[FAR4]        = next->begin + static_cast<int32_t>(((2 * j * q + c) / (2 * c)) % q);
+                        nb[FAR4]        = next->begin + static_cast<int32_t>(((2 * int64_t{j} * q + c) / (2 * c)) % q);
                     }
                     const int64_t p = prev.size;
-                    nb[NEAR4]       = prev.begin + static_cast<int32_t>(((2 * j * p + c) / (2 * c)) % p);
+                    nb[NEAR4]       = prev.begin + static_cast<int32_t>(((2 * int64_t{j} * p + c) / (2 * c)) % p);
                 }
             }
         }

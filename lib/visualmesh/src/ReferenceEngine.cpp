@@ -79,7 +79,8 @@ namespace kestrel::visualmesh {
                     for (int s = 0; s < slots; ++s) {
                         const int32_t j  = points.neighbours[static_cast<std::size_t>(i) * slots + s];
                         const float* src = &input_[static_cast<std::size_t>(j) * channels];
-                        std::copy(src, src + channels, gathered_.begin() + (1 + s) * channels);
+                        std::copy(
+                            src, src + channels, gathered_.begin() + static_cast<std::ptrdiff_t>(1 + s) * channels);
                     }
                 }
                 float* out = &output_[static_cast<std::size_t>(i) * layer.units];
