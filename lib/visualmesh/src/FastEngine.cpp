@@ -236,6 +236,10 @@ namespace kestrel::visualmesh {
             for (const Layer& layer : model.layers) {
                 const auto up = static_cast<std::size_t>(round_up(layer.units, 8));
                 total += (static_cast<std::size_t>(layer.rows(slots)) + 1) * up;
+                if (up == 8) {
+                    const std::size_t sources = layer.gather ? 1 + slots : 1;
+                    total += sources * static_cast<std::size_t>((layer.inputs + 1) / 2) * 16;
+                }
             }
             float* out = packed.reserve(total);
             std::fill(out, out + total, 0.0F);
@@ -258,6 +262,28 @@ namespace kestrel::visualmesh {
                 std::copy(layer.biases.begin(), layer.biases.end(), out);
                 p.biases = out;
                 out += p.padded_units;
+                // 8-wide layers also get channel pairs interleaved: lane 2u holds W[2k][u], lane 2u + 1 W[2k + 1][u]
+                // (zero past the last channel), for the AVX-512 kernel that broadcasts two channels at once
+                if (p.padded_units == 8) {
+                    const int32_t pairs = (layer.inputs + 1) / 2;
+                    p.pair_weights      = out;
+                    for (int32_t src = 0; src < p.sources; ++src) {
+                        for (int32_t k = 0; k < pairs; ++k) {
+                            for (int32_t half = 0; half < 2; ++half) {
+                                const int32_t ch = 2 * k + half;
+                                if (ch >= layer.inputs) {
+                                    continue;
+                                }
+                                const std::size_t row = static_cast<std::size_t>(src) * layer.inputs + ch;
+                                for (int32_t u = 0; u < layer.units; ++u) {
+                                    out[(static_cast<std::size_t>(src) * pairs + k) * 16 + 2 * u + half] =
+                                        layer.weights[row * layer.units + u];
+                                }
+                            }
+                        }
+                    }
+                    out += static_cast<std::size_t>(p.sources) * pairs * 16;
+                }
                 layers.push_back(p);
                 strides.push_back(p.padded_units);
             }
@@ -293,6 +319,10 @@ namespace kestrel::visualmesh {
             const auto [begin, end] = block(t);
             // sample the image for this block; -1 for the null node
             detail::sample_inputs(*image, *points, begin, end, features[0].data(), INPUT_STRIDE);
+            // the padding float of each input row is read (times a zero weight) by two-channel loads: keep it 0
+            for (int32_t i = begin; i < end; ++i) {
+                features[0].data()[static_cast<std::size_t>(i) * INPUT_STRIDE + 3] = 0.0F;
+            }
             if (thread_count > 1) {
                 barrier.arrive_and_wait();
             }

@@ -18,6 +18,8 @@ namespace kestrel::visualmesh::detail {
         Activation activation = Activation::IDENTITY;
         const float* weights  = nullptr;
         const float* biases   = nullptr;
+        // 8-wide layers only: (sources x ceil(inputs / 2) x 16), channel pairs interleaved per unit, else null
+        const float* pair_weights = nullptr;
     };
 
     // one call: points [begin, end) of `in` (rows of in_stride floats) into `out` (rows of out_stride floats)

@@ -27,9 +27,9 @@ namespace kestrel::visualmesh::detail {
         }
         switch (up / Y8::WIDTH) {
             case 1:
-                // two points per zmm; the pair kernel needs adjacent output rows and at most 16 inputs
-                if (c.out_stride == 8 && c.layer->inputs <= 16) {
-                    run_pairs<8>(c);
+                // 16 useful lanes per FMA from interleaved channel pairs
+                if (c.layer->pair_weights != nullptr) {
+                    run_channel_pairs<16>(c);
                 } else {
                     run_range<Y8, 1, 16>(c);
                 }

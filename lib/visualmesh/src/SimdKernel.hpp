@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <limits>
 
 #include <immintrin.h>
@@ -215,96 +216,92 @@ namespace kestrel::visualmesh::detail {
         }
 
 #ifdef __AVX512F__
-        // 8-wide layers on 16-lane vectors: two points share a zmm (lanes 0-7 the first, 8-15 the second), the weight
-        // row is duplicated into both halves and the two inputs are broadcast into their halves, so every FMA does
-        // 16 useful lanes instead of 8. The two output rows are adjacent (stride 8), so one store writes both.
-        template <int PAIRS, Activation A>
-        inline __attribute__((always_inline)) void tile_pairs(const LayerCall& c, int32_t p0) {
+        // 8-wide layers, one point per zmm: two adjacent input channels are broadcast as one 64-bit pair, so even
+        // lanes carry channel 2k and odd lanes channel 2k + 1 against weights interleaved the same way; the two
+        // partial sums of each unit are added once per point at the end. Every FMA does 16 useful lanes with a
+        // plain broadcast load and no shuffle.
+        template <int P, Activation A>
+        inline __attribute__((always_inline)) void tile_channel_pairs(const LayerCall& c, int32_t p0) {
             const PackedLayer& L = *c.layer;
-            const int32_t C      = L.inputs;
-            constexpr int POINTS = 2 * PAIRS;
-            const __m512 bias    = _mm512_broadcast_f32x8(_mm256_loadu_ps(L.biases));
-            __m512 acc[PAIRS];
-            for (int q = 0; q < PAIRS; ++q) {
-                acc[q] = bias;
+            const int32_t pairs  = (L.inputs + 1) / 2;
+            __m512 acc[P];
+            for (int p = 0; p < P; ++p) {
+                acc[p] = _mm512_setzero_ps();
             }
             for (int32_t s = 0; s < L.sources; ++s) {
-                const float* rows[POINTS];
-                for (int p = 0; p < POINTS; ++p) {
+                const float* rows[P];
+                for (int p = 0; p < P; ++p) {
                     const int32_t idx =
                         s == 0 ? p0 + p : c.neighbours[static_cast<std::size_t>(p0 + p) * c.slots + (s - 1)];
                     rows[p] = c.in + static_cast<std::size_t>(idx) * c.in_stride;
                 }
-                // both input rows of a pair in one register pair; a two-source permute then spreads channel ch of
-                // the first point over lanes 0-7 and of the second over lanes 8-15 (masked loads never read past
-                // a row's C channels)
-                const __mmask16 row_mask = static_cast<__mmask16>((1U << C) - 1U);
-                __m512 first[PAIRS];
-                __m512 second[PAIRS];
-                for (int q = 0; q < PAIRS; ++q) {
-                    first[q]  = _mm512_maskz_loadu_ps(row_mask, rows[2 * q]);
-                    second[q] = _mm512_maskz_loadu_ps(row_mask, rows[2 * q + 1]);
-                }
-                const __m512i halves = _mm512_setr_epi32(0, 0, 0, 0, 0, 0, 0, 0, 16, 16, 16, 16, 16, 16, 16, 16);
-                const float* w       = L.weights + static_cast<std::size_t>(s) * C * 8;
-                for (int32_t ch = 0; ch < C; ++ch) {
-                    const __m512 wv     = _mm512_broadcast_f32x8(_mm256_loadu_ps(w + static_cast<std::size_t>(ch) * 8));
-                    const __m512i index = _mm512_add_epi32(halves, _mm512_set1_epi32(ch));
-                    for (int q = 0; q < PAIRS; ++q) {
-                        const __m512 x = _mm512_permutex2var_ps(first[q], index, second[q]);
-                        acc[q]         = _mm512_fmadd_ps(x, wv, acc[q]);
+                const float* w = L.pair_weights + static_cast<std::size_t>(s) * pairs * 16;
+                for (int32_t k = 0; k < pairs; ++k) {
+                    const __m512 wv = _mm512_loadu_ps(w + static_cast<std::size_t>(k) * 16);
+                    for (int p = 0; p < P; ++p) {
+                        double two;
+                        std::memcpy(&two, rows[p] + 2 * k, sizeof(two));
+                        acc[p] = _mm512_fmadd_ps(_mm512_castpd_ps(_mm512_set1_pd(two)), wv, acc[p]);
                     }
                 }
             }
-            for (int q = 0; q < PAIRS; ++q) {
-                float* out = c.out + static_cast<std::size_t>(p0 + 2 * q) * c.out_stride;
-                if constexpr (A == Activation::SOFTMAX) {
-                    // softmax is per point: one half at a time
-                    __m256 lo[1] = {_mm512_castps512_ps256(acc[q])};
-                    __m256 hi[1] = {_mm512_extractf32x8_ps(acc[q], 1)};
-                    activate_store<Y8, 1, A>(L, lo, out);
-                    activate_store<Y8, 1, A>(L, hi, out + c.out_stride);
-                } else {
-                    __m512 both[1] = {acc[q]};
-                    activate_store<Z16, 1, A>(L, both, out);
+            // fold the odd lanes onto the even ones and gather the even lanes into 8 units per point; two points
+            // share one vector for the activation (their output rows are adjacent), a lone point uses 8 lanes
+            const __m512 folded_bias = _mm512_broadcast_f32x8(_mm256_loadu_ps(L.biases));
+            int p                    = 0;
+            if (c.out_stride == 8 && A != Activation::SOFTMAX) {
+                const __m512i evens = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+                for (; p + 1 < P; p += 2) {
+                    const __m512 a = _mm512_add_ps(acc[p], _mm512_permute_ps(acc[p], 0xB1));
+                    const __m512 b = _mm512_add_ps(acc[p + 1], _mm512_permute_ps(acc[p + 1], 0xB1));
+                    __m512 both[1] = {_mm512_add_ps(_mm512_permutex2var_ps(a, evens, b), folded_bias)};
+                    activate_store<Z16, 1, A>(L, both, c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
                 }
             }
+            const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 0, 0, 0, 0, 0, 0, 0, 0);
+            const __m256 bias  = _mm256_loadu_ps(L.biases);
+            for (; p < P; ++p) {
+                const __m512 folded = _mm512_add_ps(acc[p], _mm512_permute_ps(acc[p], 0xB1));
+                __m256 units[1] = {_mm256_add_ps(_mm512_castps512_ps256(_mm512_permutexvar_ps(even, folded)), bias)};
+                activate_store<Y8, 1, A>(L, units, c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
+            }
         }
 
-        template <int PAIRS, Activation A>
-        void run_pairs_with(const LayerCall& c) {
+        template <int P, Activation A>
+        void run_channel_pairs_with(const LayerCall& c) {
             int32_t p = c.begin;
-            for (; p + 2 * PAIRS <= c.end; p += 2 * PAIRS) {
-                tile_pairs<PAIRS, A>(c, p);
+            for (; p + P <= c.end; p += P) {
+                tile_channel_pairs<P, A>(c, p);
             }
             for (; p < c.end; ++p) {
-                tile<Y8, 1, 1, A>(c, p);
+                tile_channel_pairs<1, A>(c, p);
             }
         }
 
-        template <int PAIRS>
-        void run_pairs(const LayerCall& c) {
+        template <int P>
+        void run_channel_pairs(const LayerCall& c) {
             switch (c.layer->activation) {
                 case Activation::IDENTITY:
-                    run_pairs_with<PAIRS, Activation::IDENTITY>(c);
+                    run_channel_pairs_with<P, Activation::IDENTITY>(c);
                     break;
                 case Activation::RELU:
-                    run_pairs_with<PAIRS, Activation::RELU>(c);
+                    run_channel_pairs_with<P, Activation::RELU>(c);
                     break;
                 case Activation::SELU:
-                    run_pairs_with<PAIRS, Activation::SELU>(c);
+                    run_channel_pairs_with<P, Activation::SELU>(c);
                     break;
                 case Activation::TANH:
-                    run_pairs_with<PAIRS, Activation::TANH>(c);
+                    run_channel_pairs_with<P, Activation::TANH>(c);
                     break;
                 case Activation::SIGMOID:
-                    run_pairs_with<PAIRS, Activation::SIGMOID>(c);
+                    run_channel_pairs_with<P, Activation::SIGMOID>(c);
                     break;
                 case Activation::SOFTMAX:
-                    run_pairs_with<PAIRS, Activation::SOFTMAX>(c);
+                    run_channel_pairs_with<P, Activation::SOFTMAX>(c);
                     break;
             }
         }
+
 #endif
 
         template <class V, int NV, int P, Activation A>
