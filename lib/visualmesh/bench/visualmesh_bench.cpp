@@ -27,7 +27,7 @@ namespace kestrel::visualmesh {
         const Shape BALL{ShapeKind::SPHERE, 0.095};
         constexpr double HEIGHT       = 0.47;  // m
         constexpr double PITCH        = 20.0 * std::numbers::pi / 180.0;
-        constexpr double MAX_DISTANCE = 15.0;  // m
+        constexpr double MAX_DISTANCE = 20.0;  // m: gives the issue's ~8.8k points on the 640x480 camera
         constexpr double K            = 6.0;
 
         const std::vector<ClassInfo> CLASSES{{"ball", {255, 0, 0}},
@@ -293,7 +293,8 @@ int main(int argc, char** argv) {
         return 1;
     }
     using kestrel::visualmesh::setup;
-    std::printf("mesh: ring6 sphere r=0.095 m k=6 h=0.47 m D=15 m, %d nodes; camera pitched 20 deg down\n",
+    std::printf("mesh: ring6 sphere r=0.095 m k=6 h=0.47 m D=%.0f m, %d nodes; camera pitched 20 deg down\n",
+                kestrel::visualmesh::MAX_DISTANCE,
                 setup().mesh.size());
     std::printf("on-screen points: rect640x480 %d, equisolid1280x1024 %d\n",
                 setup().points[0].size(),
