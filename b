@@ -198,7 +198,7 @@ cmd_format() {
 cmd_lint() {
     configure
     command -v clang-tidy >/dev/null || die "lint: clang-tidy is missing; run ./b setup"
-    git ls-files -- '*.cpp' | grep -v '/tests/\|/bench/' | xargs -r -P "$JOBS" -n 8 clang-tidy -p "build/$PRESET" --quiet
+    git ls-files -- '*.cpp' | grep -v '/tests/\|/bench/' | xargs -r -P "$JOBS" -n 8 clang-tidy -p "build/$PRESET" --quiet --extra-arg=-Wno-unknown-warning-option
 }
 
 cmd_module() {
