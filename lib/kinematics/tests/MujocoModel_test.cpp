@@ -123,10 +123,10 @@ namespace kestrel::kinematics {
                     }
                 }
             }
+            std::printf("MuJoCo: worst body position %.3g m, rotation %.3g, Jacobian %.3g\n", worst_pos, worst_rot, worst_jac);
             EXPECT_LT(worst_pos, TOL);
             EXPECT_LT(worst_rot, TOL);
             EXPECT_LT(worst_jac, TOL);
-            RecordProperty("worst_position_m", std::to_string(worst_pos));
         }
 
         TEST(MujocoComparison, CentreOfMassMassMatrixAndInverseDynamics) {
@@ -170,6 +170,7 @@ namespace kestrel::kinematics {
                                  std::abs(tau[r] - rne[static_cast<std::size_t>(f.dof[static_cast<std::size_t>(r)])]));
                 }
             }
+            std::printf("MuJoCo: worst CoM %.3g m, mass matrix %.3g, RNEA %.3g N m\n", worst_com, worst_M, worst_tau);
             EXPECT_LT(worst_com, TOL);
             EXPECT_LT(worst_M, TOL);
             EXPECT_LT(worst_tau, TOL);

@@ -44,6 +44,27 @@ namespace kestrel::kinematics::test {
         return v;
     }
 
+    /// a model with every joint type, a general axis and a floating base
+    inline const char* const MIXED = R"(<robot name="mixed">
+  <link name="world"/>
+  <link name="body"><inertial><origin xyz="0.01 0.02 0.03"/><mass value="2"/>
+    <inertia ixx="0.02" ixy="0.001" ixz="0" iyy="0.03" iyz="0.002" izz="0.04"/></inertial></link>
+  <link name="slider"><inertial><mass value="0.5"/><inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial></link>
+  <link name="arm"><inertial><origin xyz="0.2 0 0" rpy="0.1 0.2 0.3"/><mass value="1"/>
+    <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.025"/></inertial></link>
+  <link name="tool"/>
+  <joint name="free" type="floating"><parent link="world"/><child link="body"/><origin xyz="0 0 1" rpy="0.1 0 0"/></joint>
+  <joint name="slide" type="prismatic"><parent link="body"/><child link="slider"/>
+    <origin xyz="0.1 0 0" rpy="0 0.3 0"/><axis xyz="0 0.6 0.8"/><limit lower="-1" upper="1"/></joint>
+  <joint name="elbow" type="continuous"><parent link="slider"/><child link="arm"/>
+    <origin xyz="0 0.1 0" rpy="0.2 -0.1 0.4"/><axis xyz="1 2 3"/></joint>
+  <joint name="weld" type="fixed"><parent link="arm"/><child link="tool"/><origin xyz="0.3 0 0.05" rpy="0 0 0.5"/></joint>
+</robot>)";
+
+    inline RobotModel mixed() {
+        return parse_urdf_string(MIXED, "mixed");
+    }
+
     inline bool shared_available() {
         return std::filesystem::is_directory(std::filesystem::path(KESTREL_SHARED_DIR) / "reference" / "nugus");
     }
