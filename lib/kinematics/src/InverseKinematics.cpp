@@ -119,7 +119,9 @@ namespace kestrel::kinematics {
         for (Eigen::Index k = 0; k < n; ++k) {
             double& qk = q[chain_q_[static_cast<std::size_t>(k)]];
             if (!std::isfinite(qk)) {
-                qk = std::clamp(0.0, lower_[k], upper_[k]);
+                // the middle of the range is a safer start than a limit (e.g. a bent rather than locked knee)
+                const bool bounded = std::isfinite(lower_[k]) && std::isfinite(upper_[k]);
+                qk                 = bounded ? 0.5 * (lower_[k] + upper_[k]) : std::clamp(0.0, lower_[k], upper_[k]);
             }
             if (options.respect_limits) {
                 qk = std::clamp(qk, lower_[k], upper_[k]);

@@ -22,8 +22,8 @@ namespace kestrel::kinematics {
                     // column k of M is the torque for a unit acceleration of dof k, less gravity
                     const Eigen::VectorXd g = gravity_torques(m, d, q);
                     for (int k = 0; k < m.n_v(); ++k) {
-                        const Eigen::VectorXd tau =
-                            inverse_dynamics(m, d, q, Eigen::VectorXd::Zero(m.n_v()), Eigen::VectorXd::Unit(m.n_v(), k));
+                        const Eigen::VectorXd tau = inverse_dynamics(
+                            m, d, q, Eigen::VectorXd::Zero(m.n_v()), Eigen::VectorXd::Unit(m.n_v(), k));
                         EXPECT_LT((tau - g - M.col(k)).cwiseAbs().maxCoeff(), 1e-12) << m.name() << " dof " << k;
                     }
                 }
@@ -94,9 +94,9 @@ namespace kestrel::kinematics {
             double moment           = 0.0;
             for (int i = 0; i < m.n_links(); ++i) {
                 if (m.is_ancestor(shoulder, i)) {
-                    const Eigen::Vector3d c = d.rLBb[static_cast<std::size_t>(i)]
-                                              + d.Rbl[static_cast<std::size_t>(i)] * m.link(i).rCLl
-                                              - d.rLBb[static_cast<std::size_t>(shoulder)];
+                    const Eigen::Vector3d c = d.rLBb[static_cast<std::size_t>(i)] +
+                                              d.Rbl[static_cast<std::size_t>(i)] * m.link(i).rCLl -
+                                              d.rLBb[static_cast<std::size_t>(shoulder)];
                     moment += m.link(i).mass * 9.81 * c.x();
                 }
             }
@@ -109,7 +109,8 @@ namespace kestrel::kinematics {
             const RobotModel m = parse_urdf_string(R"(<robot name="s"><link name="a"/><link name="b"/>
   <joint name="j" type="continuous"><parent link="a"/><child link="b"/></joint></robot>)");
             KinematicsData d(m);
-            EXPECT_FALSE(forward_dynamics(m, d, Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1), Eigen::VectorXd::Ones(1)));
+            EXPECT_FALSE(
+                forward_dynamics(m, d, Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1), Eigen::VectorXd::Ones(1)));
             EXPECT_EQ(d.a[0], 0.0);
         }
 

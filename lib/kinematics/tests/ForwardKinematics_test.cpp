@@ -23,7 +23,7 @@ namespace kestrel::kinematics {
                 const Eigen::Isometry3d Hp = link_pose(d, link);
                 forward_kinematics(m, d, qm);
                 const Eigen::Isometry3d Hm = link_pose(d, link);
-                J.block<3, 1>(0, k) = (Hp.translation() - Hm.translation()) / (2 * H);
+                J.block<3, 1>(0, k)        = (Hp.translation() - Hm.translation()) / (2 * H);
                 const Eigen::AngleAxisd w(Eigen::Matrix3d(Hp.linear() * Hm.linear().transpose()));
                 J.block<3, 1>(3, k) = w.axis() * w.angle() / (2 * H);
             }

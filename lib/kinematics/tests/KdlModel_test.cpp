@@ -2,14 +2,13 @@
 // Our kinematics and dynamics against Orocos KDL, with urdfdom as an independent URDF parser.
 #include "KdlModel.hpp"
 
+#include <gtest/gtest.h>
 #include <kdl/chaindynparam.hpp>
 #include <kdl/jntarray.hpp>
 #include <kdl/jntspaceinertiamatrix.hpp>
 #include <kdl/treefksolverpos_recursive.hpp>
 #include <kdl/treeidsolver_recursive_newton_euler.hpp>
 #include <kdl/treejnttojacsolver.hpp>
-
-#include <gtest/gtest.h>
 
 #include "TestSupport.hpp"
 #include "kestrel/kinematics/Dynamics.hpp"
@@ -22,7 +21,7 @@ namespace kestrel::kinematics {
         constexpr double TOL  = 1e-9;
 
         struct Fixture {
-            RobotModel model    = test::nugus();
+            RobotModel model = test::nugus();
             KinematicsData data{model};
             peers::KdlModel kdl = peers::load_kdl_model(nugus::robot_files().urdf.string());
             std::vector<unsigned int> kq;  ///< KDL q index of each of our q entries
@@ -83,12 +82,15 @@ namespace kestrel::kinematics {
                     jacobian(f.model, f.data, f.model.link_index(name), J);
                     for (int c = 0; c < nv; ++c) {
                         for (int r = 0; r < 6; ++r) {
-                            worst_jac = std::max(worst_jac, std::abs(J(r, c) - Jk(static_cast<unsigned int>(r), f.kq[static_cast<std::size_t>(c)])));
+                            worst_jac = std::max(worst_jac,
+                                                 std::abs(J(r, c) - Jk(static_cast<unsigned int>(r),
+                                                                       f.kq[static_cast<std::size_t>(c)])));
                         }
                     }
                 }
             }
-            std::printf("KDL: worst link pose difference %.3g, worst Jacobian difference %.3g\n", worst_pose, worst_jac);
+            std::printf(
+                "KDL: worst link pose difference %.3g, worst Jacobian difference %.3g\n", worst_pose, worst_jac);
             EXPECT_LT(worst_pose, TOL);
             EXPECT_LT(worst_jac, TOL);
         }
@@ -104,7 +106,8 @@ namespace kestrel::kinematics {
                 std::vector<int> v;  ///< our v index of each chain joint
             };
             std::vector<Limb> limbs;
-            for (const char* tip : {"left_foot_base", "right_foot_base", "left_camera", "left_lower_arm", "right_lower_arm"}) {
+            for (const char* tip :
+                 {"left_foot_base", "right_foot_base", "left_camera", "left_lower_arm", "right_lower_arm"}) {
                 Limb limb;
                 limb.chain = std::make_unique<KDL::Chain>(peers::kdl_chain(f.kdl, "torso", tip));
                 limb.dyn   = std::make_unique<KDL::ChainDynParam>(*limb.chain, gravity);

@@ -123,7 +123,8 @@ namespace kestrel::kinematics {
                     }
                 }
             }
-            std::printf("MuJoCo: worst body position %.3g m, rotation %.3g, Jacobian %.3g\n", worst_pos, worst_rot, worst_jac);
+            std::printf(
+                "MuJoCo: worst body position %.3g m, rotation %.3g, Jacobian %.3g\n", worst_pos, worst_rot, worst_jac);
             EXPECT_LT(worst_pos, TOL);
             EXPECT_LT(worst_rot, TOL);
             EXPECT_LT(worst_jac, TOL);

@@ -15,8 +15,7 @@ namespace kestrel::kinematics {
         std::string error_of(const std::string& urdf) {
             try {
                 parse_urdf_string(urdf, "test.urdf");
-            }
-            catch (const ModelError& e) {
+            } catch (const ModelError& e) {
                 return e.what();
             }
             return "";
@@ -79,7 +78,7 @@ namespace kestrel::kinematics {
             const Link& wheel = m.link(m.link_index("wheel"));
             EXPECT_EQ(wheel.joint_type, JointType::CONTINUOUS);
             EXPECT_EQ(wheel.axis, Eigen::Vector3d::UnitX());  // URDF default axis
-            EXPECT_TRUE(std::isinf(wheel.limits.lower));     // continuous joints have no position limits
+            EXPECT_TRUE(std::isinf(wheel.limits.lower));      // continuous joints have no position limits
             EXPECT_EQ(m.link(m.link_index("tool")).joint_type, JointType::FIXED);
             const Eigen::VectorXd q0 = m.neutral_configuration();
             EXPECT_EQ(q0[3], 1.0);  // identity quaternion w
@@ -110,8 +109,9 @@ namespace kestrel::kinematics {
         TEST(UrdfParser, ErrorsNameTheElement) {
             // each malformed input gives an error naming the file, the element and what was expected
             const std::string head = R"(<robot name="bad"><link name="a"/><link name="b"/>)";
-            EXPECT_THAT(error_of(head + R"(<joint name="j" type="fixed"><parent link="x"/><child link="b"/></joint></robot>)"),
-                        AllOf(HasSubstr("test.urdf:1"), HasSubstr("joint 'j'"), HasSubstr("parent link 'x' does not exist")));
+            EXPECT_THAT(
+                error_of(head + R"(<joint name="j" type="fixed"><parent link="x"/><child link="b"/></joint></robot>)"),
+                AllOf(HasSubstr("test.urdf:1"), HasSubstr("joint 'j'"), HasSubstr("parent link 'x' does not exist")));
             EXPECT_THAT(error_of(R"(<robot name="bad"><link name="a"/><link name="b"/><link name="c"/>
 <joint name="ab" type="fixed"><parent link="a"/><child link="b"/></joint>
 <joint name="bc" type="fixed"><parent link="b"/><child link="c"/></joint>
@@ -122,12 +122,14 @@ namespace kestrel::kinematics {
 <joint name="ba" type="fixed"><parent link="b"/><child link="a"/></joint></robot>)"),
                         AllOf(HasSubstr("link 'a'"), HasSubstr("cycle")));
             EXPECT_THAT(error_of(head + "</robot>"), AllOf(HasSubstr("two root links"), HasSubstr("'a' and 'b'")));
-            EXPECT_THAT(error_of(head + R"(<joint name="j" type="planar"><parent link="a"/><child link="b"/></joint></robot>)"),
-                        AllOf(HasSubstr("joint 'j'"), HasSubstr("unknown joint type 'planar'")));
+            EXPECT_THAT(
+                error_of(head + R"(<joint name="j" type="planar"><parent link="a"/><child link="b"/></joint></robot>)"),
+                AllOf(HasSubstr("joint 'j'"), HasSubstr("unknown joint type 'planar'")));
             EXPECT_THAT(error_of(R"(<robot name="bad"><link name="a"/><link name="b">
   <inertial><mass value="1"/><inertia ixx="-0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
   <joint name="j" type="fixed"><parent link="a"/><child link="b"/></joint></robot>)"),
-                        AllOf(HasSubstr("test.urdf:2"), HasSubstr("link 'b' <inertial> <inertia>"),
+                        AllOf(HasSubstr("test.urdf:2"),
+                              HasSubstr("link 'b' <inertial> <inertia>"),
                               HasSubstr("positive semi-definite")));
             EXPECT_THAT(error_of(R"(<robot name="bad"><link name="a"/><link name="b">
   <inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.5"/></inertial></link>
@@ -139,7 +141,8 @@ namespace kestrel::kinematics {
                         AllOf(HasSubstr("<mass>"), HasSubstr("mass >= 0")));
             EXPECT_THAT(error_of(head + R"(<joint name="j" type="fixed"><parent link="a"/><child link="b"/>
 <origin xyz="0 1.0x 0"/></joint></robot>)"),
-                        AllOf(HasSubstr("test.urdf:2"), HasSubstr("joint 'j' <origin> attribute 'xyz'"),
+                        AllOf(HasSubstr("test.urdf:2"),
+                              HasSubstr("joint 'j' <origin> attribute 'xyz'"),
                               HasSubstr("expected a number, got '1.0x'")));
             EXPECT_THAT(error_of(head + R"(<joint name="j" type="revolute"><parent link="a"/><child link="b"/>
 <limit lower="abc" upper="1"/></joint></robot>)"),
@@ -163,8 +166,7 @@ namespace kestrel::kinematics {
             try {
                 parse_urdf_file("/nonexistent/robot.urdf");
                 FAIL() << "expected a ModelError";
-            }
-            catch (const ModelError& e) {
+            } catch (const ModelError& e) {
                 EXPECT_THAT(e.what(), HasSubstr("/nonexistent/robot.urdf: cannot open"));
             }
         }
@@ -188,7 +190,7 @@ namespace kestrel::kinematics {
                 GTEST_SKIP() << "../shared/reference/nugus is absent: reference URDF check skipped";
             }
             const std::filesystem::path dir = std::filesystem::path(KESTREL_SHARED_DIR) / "reference" / "nugus";
-            const RobotModel nugus = parse_urdf_file(dir / "nugus.urdf");
+            const RobotModel nugus          = parse_urdf_file(dir / "nugus.urdf");
             EXPECT_EQ(nugus.name(), "onshape");
             EXPECT_EQ(nugus.n_links(), 25);
             EXPECT_EQ(nugus.n_q(), 20);

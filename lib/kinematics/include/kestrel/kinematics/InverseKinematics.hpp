@@ -50,6 +50,8 @@ namespace kestrel::kinematics {
         IkSolver(const RobotModel& model, std::string_view target, std::string_view source);
 
         /// Solve for Hst starting from q (full n_q configuration, the warm start) and write the result into q.
+        /// A non-finite start angle is replaced by the middle of its limits. LM is local: start it on the right
+        /// side of a singularity (LegIk::solve uses the closed form; a straight or hyper-extended knee is a bad start).
         IkResult solve(const Eigen::Isometry3d& Hst, Eigen::Ref<Eigen::VectorXd> q, const IkOptions& options = {});
 
         /// Hst at configuration q (chain forward kinematics only).
