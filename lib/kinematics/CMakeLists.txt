@@ -27,9 +27,10 @@ kestrel_add_test(kinematics_dynamics SOURCES tests/Dynamics_test.cpp DEPS ${KIN_
 kestrel_add_test(kinematics_inverse_kinematics SOURCES tests/InverseKinematics_test.cpp DEPS ${KIN_TEST_DEPS})
 kestrel_add_test(kinematics_leg_ik SOURCES tests/LegIk_test.cpp DEPS ${KIN_TEST_DEPS})
 kestrel_add_test(kinematics_head_ik SOURCES tests/HeadIk_test.cpp DEPS ${KIN_TEST_DEPS})
+kestrel_add_test(kinematics_sin_cos SOURCES tests/SinCos_test.cpp DEPS ${KIN_TEST_DEPS})
 kestrel_add_test(kinematics_servo_map SOURCES tests/ServoMap_test.cpp DEPS ${KIN_TEST_DEPS})
 kestrel_add_test(kinematics_no_allocation SOURCES tests/NoAllocation_test.cpp DEPS ${KIN_TEST_DEPS})
 kestrel_add_test(kinematics_vs_mujoco SOURCES tests/MujocoModel_test.cpp DEPS ${KIN_TEST_DEPS} kestrel_kinematics_peers)
 kestrel_add_test(kinematics_vs_kdl SOURCES tests/KdlModel_test.cpp DEPS ${KIN_TEST_DEPS} kestrel_kinematics_peers)
 
-# kestrel_add_bench(kinematics SOURCES bench/kinematics_bench.cpp DEPS ${KIN_TEST_DEPS} kestrel_kinematics_peers)
+kestrel_add_bench(kinematics SOURCES bench/kinematics_bench.cpp DEPS ${KIN_TEST_DEPS} kestrel_kinematics_peers)

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "kestrel/kinematics/RobotModel.hpp"
+#include "kestrel/kinematics/SinCos.hpp"
 
 namespace kestrel::kinematics::detail {
 
@@ -27,7 +28,9 @@ namespace kestrel::kinematics::detail {
             case JointType::CONTINUOUS:
                 if (l.axis_code >= 0) {
                     const double sign = l.axis_code < 3 ? 1.0 : -1.0;
-                    rotate_about_unit_axis(l.Rpj, l.axis_code % 3, std::cos(q), sign * std::sin(q), Rpl);
+                    double s = 0.0, c = 1.0;
+                    sincos(q, s, c);
+                    rotate_about_unit_axis(l.Rpj, l.axis_code % 3, c, sign * s, Rpl);
                 } else {
                     Rpl = l.Rpj * Eigen::AngleAxisd(q, l.axis).toRotationMatrix();
                 }
