@@ -185,9 +185,7 @@ namespace kestrel::kinematics {
                                            KinematicsData& data,
                                            const Eigen::Ref<const Eigen::VectorXd>& q) {
         prepare(model, data, q);
-        data.a.setZero();
-        const Eigen::Ref<const Eigen::VectorXd> zero(data.a);
-        rnea(model, data, zero, nullptr, data.tau);
+        rnea(model, data, data.zero_v, nullptr, data.tau);
         return data.tau;
     }
 

@@ -19,6 +19,7 @@ namespace kestrel::kinematics {
           A(static_cast<std::size_t>(model.n_links()), Vector6d::Zero()),
           f(static_cast<std::size_t>(model.n_links()), Vector6d::Zero()),
           bias(Eigen::VectorXd::Zero(model.n_v())),
+          zero_v(Eigen::VectorXd::Zero(model.n_v())),
           ldlt(model.n_v()) {}
 
 }  // namespace kestrel::kinematics

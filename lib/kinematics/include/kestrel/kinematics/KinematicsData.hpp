@@ -51,6 +51,7 @@ namespace kestrel::kinematics {
         std::vector<Vector6d> A;                     ///< per link: spatial acceleration
         std::vector<Vector6d> f;                     ///< per link: spatial force
         Eigen::VectorXd bias;                        ///< n_v: Coriolis, centrifugal and gravity torques
+        Eigen::VectorXd zero_v;                      ///< n_v zeros (velocity for gravity_torques)
         Eigen::LDLT<Eigen::MatrixXd> ldlt;           ///< factorisation of M for forward dynamics
     };
 
