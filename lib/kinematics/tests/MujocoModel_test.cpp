@@ -90,13 +90,24 @@ namespace kestrel::kinematics {
             }
         }
 
-        TEST(MujocoComparison, BodyPosesAndJacobians) {
+        TEST(MujocoComparison, BodyPosesAndBodyAndPointJacobians) {
             Fixture f;
             std::mt19937 rng(20261212);
             const int nv = f.model.n_v();
             Jacobian J(6, nv);
             std::vector<double> jacp(3 * static_cast<std::size_t>(nv)), jacr(3 * static_cast<std::size_t>(nv));
             double worst_pos = 0.0, worst_rot = 0.0, worst_jac = 0.0;
+            // our 6 x nv Jacobian against MuJoCo's row-major 3 x nv jacp / jacr in its dof order
+            const auto compare =
+                [&](const Jacobian& Jo, const std::vector<double>& p, const std::vector<double>& r, double& worst) {
+                    for (int c = 0; c < nv; ++c) {
+                        const int d = f.dof[static_cast<std::size_t>(c)];
+                        for (int k = 0; k < 3; ++k) {
+                            worst = std::max(worst, std::abs(Jo(k, c) - p[static_cast<std::size_t>(k * nv + d)]));
+                            worst = std::max(worst, std::abs(Jo(3 + k, c) - r[static_cast<std::size_t>(k * nv + d)]));
+                        }
+                    }
+                };
             for (int s = 0; s < SAMPLES; ++s) {
                 const Eigen::VectorXd q = test::random_configuration(f.model, rng);
                 f.set(q, Eigen::VectorXd::Zero(nv), Eigen::VectorXd::Zero(nv));
@@ -112,15 +123,14 @@ namespace kestrel::kinematics {
                     // body-origin Jacobian (MuJoCo's jacBody): the same columns as our geometric Jacobian
                     jacobian(f.model, f.data, i, J);
                     mj_jacBody(f.mj.model.get(), f.mj.data.get(), jacp.data(), jacr.data(), b);
-                    for (int c = 0; c < nv; ++c) {
-                        const int d = f.dof[static_cast<std::size_t>(c)];
-                        for (int r = 0; r < 3; ++r) {
-                            worst_jac =
-                                std::max(worst_jac, std::abs(J(r, c) - jacp[static_cast<std::size_t>(r * nv + d)]));
-                            worst_jac =
-                                std::max(worst_jac, std::abs(J(3 + r, c) - jacr[static_cast<std::size_t>(r * nv + d)]));
-                        }
-                    }
+                    compare(J, jacp, jacr, worst_jac);
+                    // a site-like point fixed in the link (e.g. a sole corner): mj_jac at that world point
+                    const Eigen::Vector3d rPLl(0.105, -0.06, 0.01);
+                    jacobian(f.model, f.data, i, J, rPLl);
+                    const Eigen::Vector3d rPBb =
+                        f.data.rLBb[static_cast<std::size_t>(i)] + f.data.Rbl[static_cast<std::size_t>(i)] * rPLl;
+                    mj_jac(f.mj.model.get(), f.mj.data.get(), jacp.data(), jacr.data(), rPBb.data(), b);
+                    compare(J, jacp, jacr, worst_jac);
                 }
             }
             std::printf(
