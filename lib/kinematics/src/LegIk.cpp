@@ -16,18 +16,18 @@ namespace kestrel::kinematics {
             return std::remainder(a, 2.0 * std::numbers::pi);
         }
 
-        /// angle of an x-z plane vector as Ry sees it: Ry(t) adds t to atan2(x, z)
+        /// angle of an x-z plane vector as a pitch rotation sees it: rot_y(t) adds t to atan2(x, z)
         double pitch_angle(const Eigen::Vector3d& v) {
             return std::atan2(v.x(), v.z());
         }
 
-        Eigen::Matrix3d Rx(double a) {
+        Eigen::Matrix3d rot_x(double a) {
             return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix();
         }
-        Eigen::Matrix3d Ry(double a) {
+        Eigen::Matrix3d rot_y(double a) {
             return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix();
         }
-        Eigen::Matrix3d Rz(double a) {
+        Eigen::Matrix3d rot_z(double a) {
             return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
         }
 
@@ -86,8 +86,8 @@ namespace kestrel::kinematics {
             throw ModelError(what + "hip roll/pitch and ankle pitch/roll axes must intersect");
         }
         const int s = lm_.target();
-        rYTt        = point[0];
-        rHYt        = point[1] - point[0];
+        rYTt_       = point[0];
+        rHYt_       = point[1] - point[0];
         t0_         = point[3] - point[1];
         s0_         = point[4] - point[3];
         f0_         = in_torso_point(s) - point[4];
@@ -106,19 +106,20 @@ namespace kestrel::kinematics {
             return out;
         }
         out.reachable = true;
-        // chain rotation without the sole's zero-pose rotation: Rz(yaw) Rx(roll) Ry(pitch sum) Rx(ankle roll)
+        // chain rotation without the sole's zero-pose rotation: rot_z(yaw) rot_x(roll) rot_y(pitch sum) rot_x(ankle
+        // roll)
         const Eigen::Matrix3d R = Hts.linear() * Rs0_.transpose();
         const Eigen::Vector3d A = Hts.translation() - R * f0_;
 
         // hip yaw moves the hip point, which changes the ankle roll: iterate to the fixed point
         double psi = std::atan2(R(1, 0), R(0, 0));
         double phi = 0.0, beta = 0.0, gamma = 0.0;
-        Eigen::Vector3d H = rYTt + Rz(psi) * rHYt;
+        Eigen::Vector3d H = rYTt_ + rot_z(psi) * rHYt_;
         for (int it = 0; it < 50; ++it) {
-            H                        = rYTt + Rz(psi) * rHYt;
+            H                        = rYTt_ + rot_z(psi) * rHYt_;
             const Eigen::Vector3d r  = R.transpose() * (H - A);
             gamma                    = std::atan2(r.y(), r.z());
-            const Eigen::Matrix3d Mz = R * Rx(-gamma);
+            const Eigen::Matrix3d Mz = R * rot_x(-gamma);
             const double psi_next    = std::atan2(-Mz(0, 1), Mz(1, 1));
             phi                      = std::asin(std::clamp(Mz(2, 1), -1.0, 1.0));
             beta                     = std::atan2(-Mz(2, 0), Mz(2, 2));
@@ -129,7 +130,7 @@ namespace kestrel::kinematics {
                 break;
             }
         }
-        H = rYTt + Rz(psi) * rHYt;
+        H = rYTt_ + rot_z(psi) * rHYt_;
 
         // knee from the hip-ankle distance (law of cosines on the kinked thigh)
         const double D = (H - A).norm();
@@ -141,8 +142,8 @@ namespace kestrel::kinematics {
         const double knee = kappa_ + std::acos(c);
 
         // hip pitch: turn the hip-ankle vector of the bent leg onto the target's, in the hip-roll frame
-        const Eigen::Vector3d v = t0_ + Ry(knee) * s0_;
-        const Eigen::Vector3d e = Rx(-phi) * (Rz(-psi) * (A - H));
+        const Eigen::Vector3d v = t0_ + rot_y(knee) * s0_;
+        const Eigen::Vector3d e = rot_x(-phi) * (rot_z(-psi) * (A - H));
         const double hip_pitch  = pitch_angle(e) - pitch_angle(v);
         const double ankle      = beta - hip_pitch - knee;
 

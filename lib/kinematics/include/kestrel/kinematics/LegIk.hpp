@@ -52,12 +52,12 @@ namespace kestrel::kinematics {
         std::array<double, 6> sign_{};  ///< +1 when the URDF axis points along +z/+x/+y, -1 when against
         std::array<double, 6> lower_{};
         std::array<double, 6> upper_{};
-        Eigen::Vector3d rYTt;  ///< a point on the hip-yaw axis (torso frame, zero configuration)
-        Eigen::Vector3d rHYt;  ///< hip point from the yaw point, before hip yaw
-        Eigen::Vector3d t0_;   ///< hip -> knee at zero configuration (x-z plane)
-        Eigen::Vector3d s0_;   ///< knee -> ankle at zero configuration (x-z plane)
-        Eigen::Vector3d f0_;   ///< ankle -> sole origin at zero configuration
-        Eigen::Matrix3d Rs0_;  ///< sole orientation at zero configuration
+        Eigen::Vector3d rYTt_;  ///< a point on the hip-yaw axis (torso frame, zero configuration)
+        Eigen::Vector3d rHYt_;  ///< hip point from the yaw point, before hip yaw
+        Eigen::Vector3d t0_;    ///< hip -> knee at zero configuration (x-z plane)
+        Eigen::Vector3d s0_;    ///< knee -> ankle at zero configuration (x-z plane)
+        Eigen::Vector3d f0_;    ///< ankle -> sole origin at zero configuration
+        Eigen::Matrix3d Rs0_;   ///< sole orientation at zero configuration
         double L1_    = 0.0;
         double L2_    = 0.0;
         double kappa_ = 0.0;
