@@ -162,6 +162,26 @@ namespace kestrel::kinematics {
             ldlt_.compute(H_);
             step_ = g_;
             ldlt_.solveInPlace(step_);
+            if (options.respect_limits) {
+                // joints resting on a limit that the step pushes further out are held, and the rest re-solved,
+                // so the free joints do not follow a step planned for a joint that cannot move
+                bool blocked = false;
+                for (Eigen::Index k = 0; k < n; ++k) {
+                    const double qk = q[chain_q_[static_cast<std::size_t>(k)]];
+                    if ((qk <= lower_[k] && step_[k] < 0.0) || (qk >= upper_[k] && step_[k] > 0.0)) {
+                        H_.row(k).setZero();
+                        H_.col(k).setZero();
+                        H_(k, k) = 1.0;
+                        g_[k]    = 0.0;
+                        blocked  = true;
+                    }
+                }
+                if (blocked) {
+                    ldlt_.compute(H_);
+                    step_ = g_;
+                    ldlt_.solveInPlace(step_);
+                }
+            }
             ++result.iterations;
             for (Eigen::Index k = 0; k < n; ++k) {
                 const auto qi = chain_q_[static_cast<std::size_t>(k)];

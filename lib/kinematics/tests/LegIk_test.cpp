@@ -190,7 +190,11 @@ namespace kestrel::kinematics {
             EXPECT_DOUBLE_EQ(q[leg.q_indices()[0]], 1.0);
             const IkResult r = leg.solve(target, q);
             EXPECT_FALSE(r.converged());
-            EXPECT_LE(q[leg.q_indices()[0]], 1.0);
+            // closest pose: hip yaw held at its limit, the other joints still put the sole exactly in place,
+            // and the missing 0.5 rad of yaw is all that is left
+            EXPECT_DOUBLE_EQ(q[leg.q_indices()[0]], 1.0);
+            EXPECT_LT(r.position_error, 1e-6);
+            EXPECT_NEAR(r.orientation_error, 0.5, 1e-6);
         }
 
     }  // namespace
