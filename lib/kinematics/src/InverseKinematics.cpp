@@ -61,7 +61,10 @@ namespace kestrel::kinematics {
             lower_[k] = lo[chain_q_[static_cast<std::size_t>(k)]];
             upper_[k] = hi[chain_q_[static_cast<std::size_t>(k)]];
         }
-        ldlt_ = Eigen::LDLT<Eigen::MatrixXd>(n);
+        // factorise once here: sizes the workspace and sets its status (Eigen leaves it unset until compute)
+        H_.setIdentity();
+        ldlt_.compute(H_);
+        H_.setZero();
     }
 
     void IkSolver::chain_fk(const Eigen::Ref<const Eigen::VectorXd>& q, bool with_jacobian) {

@@ -20,6 +20,11 @@ namespace kestrel::kinematics {
           f(static_cast<std::size_t>(model.n_links()), Vector6d::Zero()),
           bias(Eigen::VectorXd::Zero(model.n_v())),
           zero_v(Eigen::VectorXd::Zero(model.n_v())),
-          ldlt(model.n_v()) {}
+          ldlt(model.n_v()) {
+        // factorise once here: sets the factorisation's status, which Eigen leaves unset until compute
+        M.setIdentity();
+        ldlt.compute(M);
+        M.setZero();
+    }
 
 }  // namespace kestrel::kinematics
