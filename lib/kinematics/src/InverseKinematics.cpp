@@ -61,7 +61,10 @@ namespace kestrel::kinematics {
             lower_[k] = lo[chain_q_[static_cast<std::size_t>(k)]];
             upper_[k] = hi[chain_q_[static_cast<std::size_t>(k)]];
         }
-        ldlt_ = Eigen::LDLT<Eigen::MatrixXd>(n);
+        // factorise once here: sizes the workspace and sets its status (Eigen leaves it unset until compute)
+        H_.setIdentity();
+        ldlt_.compute(H_);
+        H_.setZero();
     }
 
     void IkSolver::chain_fk(const Eigen::Ref<const Eigen::VectorXd>& q, bool with_jacobian) {
@@ -119,7 +122,9 @@ namespace kestrel::kinematics {
         for (Eigen::Index k = 0; k < n; ++k) {
             double& qk = q[chain_q_[static_cast<std::size_t>(k)]];
             if (!std::isfinite(qk)) {
-                qk = std::clamp(0.0, lower_[k], upper_[k]);
+                // the middle of the range is a safer start than a limit (e.g. a bent rather than locked knee)
+                const bool bounded = std::isfinite(lower_[k]) && std::isfinite(upper_[k]);
+                qk                 = bounded ? 0.5 * (lower_[k] + upper_[k]) : std::clamp(0.0, lower_[k], upper_[k]);
             }
             if (options.respect_limits) {
                 qk = std::clamp(qk, lower_[k], upper_[k]);
@@ -160,6 +165,26 @@ namespace kestrel::kinematics {
             ldlt_.compute(H_);
             step_ = g_;
             ldlt_.solveInPlace(step_);
+            if (options.respect_limits) {
+                // joints resting on a limit that the step pushes further out are held, and the rest re-solved,
+                // so the free joints do not follow a step planned for a joint that cannot move
+                bool blocked = false;
+                for (Eigen::Index k = 0; k < n; ++k) {
+                    const double qk = q[chain_q_[static_cast<std::size_t>(k)]];
+                    if ((qk <= lower_[k] && step_[k] < 0.0) || (qk >= upper_[k] && step_[k] > 0.0)) {
+                        H_.row(k).setZero();
+                        H_.col(k).setZero();
+                        H_(k, k) = 1.0;
+                        g_[k]    = 0.0;
+                        blocked  = true;
+                    }
+                }
+                if (blocked) {
+                    ldlt_.compute(H_);
+                    step_ = g_;
+                    ldlt_.solveInPlace(step_);
+                }
+            }
             ++result.iterations;
             for (Eigen::Index k = 0; k < n; ++k) {
                 const auto qi = chain_q_[static_cast<std::size_t>(k)];
