@@ -7,3 +7,12 @@ kestrel_add_library(filter SOURCES src/MahonyFilter.cpp src/YawFilter.cpp src/Fo
 foreach(name MahonyFilter YawFilter FootDown AnchorOdometry FallDetector PoseHistory SensorFusion)
     kestrel_add_test(filter_${name} SOURCES tests/${name}_test.cpp DEPS kestrel::filter kestrel::walk)
 endforeach()
+
+# the pipeline on the simulated NUgus against ground truth (walk harness from lib/walk/tests)
+set(KESTREL_FILTER_SCENARIO_DEPS kestrel::filter kestrel::walk_ik kestrel::kinematics kestrel::nugus kestrel::sim)
+kestrel_add_test(filter_scenario SOURCES tests/SensorFusionScenario_test.cpp DEPS ${KESTREL_FILTER_SCENARIO_DEPS})
+target_include_directories(test_filter_scenario PRIVATE ${CMAKE_SOURCE_DIR}/lib/walk/tests)
+kestrel_add_test(filter_scenario_slow SOURCES tests/SensorFusionScenario_test.cpp DEPS ${KESTREL_FILTER_SCENARIO_DEPS}
+                 LABELS slow TIMEOUT 900)
+target_include_directories(test_filter_scenario_slow PRIVATE ${CMAKE_SOURCE_DIR}/lib/walk/tests)
+target_compile_definitions(test_filter_scenario_slow PRIVATE KESTREL_ODOMETRY_WALK=10.0)

@@ -19,7 +19,9 @@ namespace kestrel::walk {
             .field("sway_offset", c.sway_offset, config::Range{-0.3, 0.3}, "m")
             .field("sway_ratio", c.sway_ratio, config::Range{0.05, 0.95})
             .field("final_position_ratio", c.final_position_ratio, config::Range{0.0, 1.0})
-            .field("start_sway_offset", c.start_sway_offset, config::Range{-0.3, 0.3}, "m");
+            .field("start_sway_offset", c.start_sway_offset, config::Range{-0.3, 0.3}, "m")
+            .field("offset_per_speed", c.offset_per_speed, config::Range{-1.0, 1.0}, "s")
+            .field("pitch_per_speed", c.pitch_per_speed, config::Range{-3.0, 3.0}, "rad s/m");
     }
 
     void read(config::Reader& r, WalkConfig& c) {

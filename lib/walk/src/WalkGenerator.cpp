@@ -134,21 +134,23 @@ namespace kestrel::walk {
         swing[2].rpy          = {0.0, 0.0, step_.z()};
         swing_.set(swing);
 
-        // torso: start pose -> swayed over the planted foot -> between the feet of the next stance
+        // torso: start pose -> swayed over the planted foot -> between the feet of the next stance; its lean and
+        // forward offset follow the step speed
         const Eigen::Vector3d& sway = c.torso.sway_offset;
-        const Eigen::Vector3d& fr   = c.torso.final_position_ratio;
+        const Eigen::Vector3d offset =
+            c.torso.position_offset + Eigen::Vector3d(c.torso.offset_per_speed * v.x(), 0.0, 0.0);
+        const double pitch        = c.torso.pitch + c.torso.pitch_per_speed * v.x();
+        const Eigen::Vector3d& fr = c.torso.final_position_ratio;
         std::array<math::PoseWaypoint, 3> torso{};
-        torso[0]      = waypoint_from(0.0, Hpt_start_);
-        torso[1].time = c.torso.sway_ratio * T;
-        torso[1].position =
-            Eigen::Vector3d(sway.x(), side * sway.y(), c.torso.height + sway.z()) + c.torso.position_offset;
+        torso[0]              = waypoint_from(0.0, Hpt_start_);
+        torso[1].time         = c.torso.sway_ratio * T;
+        torso[1].position     = Eigen::Vector3d(sway.x(), side * sway.y(), c.torso.height + sway.z()) + offset;
         torso[1].velocity     = {v.x(), v.y(), 0.0};
-        torso[1].rpy          = {0.0, c.torso.pitch, v.z() * c.torso.sway_ratio * T};
+        torso[1].rpy          = {0.0, pitch, v.z() * c.torso.sway_ratio * T};
         torso[1].rpy_velocity = {0.0, 0.0, v.z()};
         torso[2].time         = T;
-        torso[2].position =
-            Eigen::Vector3d(fr.x() * step_.x(), 0.5 * w + fr.y() * step_.y(), c.torso.height) + c.torso.position_offset;
-        torso[2].rpy = {0.0, c.torso.pitch, fr.z() * step_.z()};
+        torso[2].position = Eigen::Vector3d(fr.x() * step_.x(), 0.5 * w + fr.y() * step_.y(), c.torso.height) + offset;
+        torso[2].rpy      = {0.0, pitch, fr.z() * step_.z()};
         torso_.set(torso);
     }
 

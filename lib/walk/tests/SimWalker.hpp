@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <string_view>
 #include <vector>
 
@@ -103,5 +104,58 @@ namespace kestrel::walk::test {
         std::vector<double> targets_;
         sim::World world_;
     };
+
+}  // namespace kestrel::walk::test
+
+namespace kestrel::walk::test {
+
+    /// What a walk of a number of steps achieved, measured on the simulator's ground truth.
+    struct WalkOutcome {
+        bool fell             = false;
+        double seconds        = 0.0;                      ///< s of walking (command on)
+        Eigen::Vector2d moved = Eigen::Vector2d::Zero();  ///< m, torso displacement in the start heading's frame
+        double turned         = 0.0;                      ///< rad, accumulated torso yaw change
+    };
+
+    /// Stands for a second, walks `steps` steps with `command`, then stops and settles for two seconds.
+    inline WalkOutcome walk_steps(SimWalker& robot, const Eigen::Vector3d& command, int steps) {
+        WalkOutcome out;
+        if (!robot.run(1.0, Eigen::Vector3d::Zero())) {
+            out.fell = true;
+            return out;
+        }
+        const Eigen::Isometry3d start = robot.world().Hft(0);
+        const std::uint64_t first     = robot.walk().step_count();
+        double yaw                    = std::atan2(start.linear()(1, 0), start.linear()(0, 0));
+        const double start_yaw        = yaw;
+        double unwrapped              = yaw;
+        auto follow_yaw               = [&]() {
+            const Eigen::Matrix3d R = robot.world().Hft(0).linear();
+            const double now        = std::atan2(R(1, 0), R(0, 0));
+            double d                = now - yaw;
+            d                       = std::atan2(std::sin(d), std::cos(d));
+            unwrapped += d;
+            yaw = now;
+        };
+        while (robot.walk().step_count() < first + static_cast<std::uint64_t>(steps)) {
+            robot.tick(command);
+            out.seconds += SimWalker::CONTROL_DT;
+            follow_yaw();
+            if (robot.fallen() || out.seconds > 3.0 * steps) {
+                out.fell = robot.fallen();
+                break;
+            }
+        }
+        for (int i = 0; i < 200 && !out.fell; ++i) {
+            robot.tick(Eigen::Vector3d::Zero());
+            follow_yaw();
+            out.fell = robot.fallen();
+        }
+        const Eigen::Vector3d d =
+            start.linear().transpose() * (robot.world().Hft(0).translation() - start.translation());
+        out.moved  = d.head<2>();
+        out.turned = unwrapped - start_yaw;
+        return out;
+    }
 
 }  // namespace kestrel::walk::test

@@ -22,6 +22,11 @@ namespace kestrel::walk {
         double sway_ratio = 0.5;                              ///< fraction of the period at peak sway, (0, 1)
         Eigen::Vector3d final_position_ratio{0.5, 0.5, 1.0};  ///< torso end (x, y, yaw) as a fraction of the step
         Eigen::Vector3d start_sway_offset{0.0, 0.1, 0.0};     ///< m, sway target of the STARTING step
+        /// s, forward torso offset per forward step speed (m per m/s): shifts the torso over the feet as the walk
+        /// speeds up (0 in the reference engine; a Kestrel addition for backward and fast walking)
+        double offset_per_speed = 0.0;
+        /// rad per m/s, extra torso pitch per forward step speed (0 in the reference engine)
+        double pitch_per_speed = 0.0;
     };
 
     /// Every parameter of the quintic walk; the defaults are the reference NUgus values (motion.md 2.2).
