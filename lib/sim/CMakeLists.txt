@@ -24,7 +24,7 @@ find_package(tinyxml2 REQUIRED)
 kestrel_add_library(sim
     SOURCES src/Urdf.cpp src/RobotSpec.cpp src/Mjcf.cpp src/World.cpp
     PUBLIC kestrel::field kestrel::visualmesh_lens Eigen3::Eigen
-    PRIVATE mujoco::mujoco tinyxml2::tinyxml2)
+    PRIVATE mujoco::mujoco tinyxml2::tinyxml2 kestrel::nugus)
 
 find_library(KESTREL_OSMESA OSMesa REQUIRED)
 find_package(PNG REQUIRED)

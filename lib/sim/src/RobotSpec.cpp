@@ -1,73 +1,83 @@
 // SPDX-License-Identifier: MIT
 #include "kestrel/sim/RobotSpec.hpp"
 
-#include <numbers>
-
+#include "kestrel/nugus/Camera.hpp"
+#include "kestrel/nugus/RobotFiles.hpp"
+#include "kestrel/nugus/ServoTable.hpp"
 #include "kestrel/sim/Error.hpp"
 
 namespace kestrel::sim {
 
     namespace {
 
-        // mjlab nugus_constants.py (motion.md §1.7): PD gains, effort limit and armature per servo model; a small
-        // passive damping keeps a limp joint from swinging freely
-        constexpr ServoParameters MX64{31.16, 0.678, 6.16, 0.01195, 0.05, 0.0};
-        constexpr ServoParameters MX106{56.05, 1.655, 11.09, 0.0266, 0.05, 0.0};
-        constexpr ServoParameters XH540{56.05, 1.655, 11.09, 0.0266, 0.05, 0.0};
-
-        struct Row {
-            const char* name;
-            const char* joint;
-            ServoParameters parameters;
-            double lower;
-            double upper;
-        };
-
-        // ServoID order and joint ranges of robot/nugus/servos.yaml
-        constexpr Row NUGUS[] = {
-            {"R_SHOULDER_PITCH", "right_shoulder_pitch", MX64, -2.0, 3.14},
-            {"L_SHOULDER_PITCH", "left_shoulder_pitch", MX64, -2.0, 3.14},
-            {"R_SHOULDER_ROLL", "right_shoulder_roll", MX64, -2.0, 0.5},
-            {"L_SHOULDER_ROLL", "left_shoulder_roll", MX64, -0.5, 2.0},
-            {"R_ELBOW", "right_elbow_pitch", MX64, -2.8, 0.0},
-            {"L_ELBOW", "left_elbow_pitch", MX64, -2.8, 0.0},
-            {"R_HIP_YAW", "right_hip_yaw", MX106, -1.0, 1.0},
-            {"L_HIP_YAW", "left_hip_yaw", MX106, -1.0, 1.0},
-            {"R_HIP_ROLL", "right_hip_roll", XH540, -1.0, 0.5},
-            {"L_HIP_ROLL", "left_hip_roll", XH540, -0.5, 1.0},
-            {"R_HIP_PITCH", "right_hip_pitch", XH540, -2.4, 1.4},
-            {"L_HIP_PITCH", "left_hip_pitch", XH540, -2.4, 1.4},
-            {"R_KNEE", "right_knee_pitch", XH540, 0.0, 2.7},
-            {"L_KNEE", "left_knee_pitch", XH540, 0.0, 2.7},
-            {"R_ANKLE_PITCH", "right_ankle_pitch", XH540, -1.6, 1.0},
-            {"L_ANKLE_PITCH", "left_ankle_pitch", XH540, -1.6, 1.0},
-            {"R_ANKLE_ROLL", "right_ankle_roll", XH540, -0.7, 0.7},
-            {"L_ANKLE_ROLL", "left_ankle_roll", XH540, -0.7, 0.7},
-            {"HEAD_YAW", "neck_yaw", MX64, -std::numbers::pi / 2.0, std::numbers::pi / 2.0},
-            {"HEAD_PITCH", "head_pitch", MX64, -0.6, 1.3},
-        };
+        // mjlab nugus_constants.py (motion.md §1.7): PD gains, effort limit and armature per servo model; the
+        // XH540 uses the MX-106 numbers as mjlab does. A small passive damping keeps a limp joint from swinging.
+        ServoParameters simulated(nugus::ServoModel model) {
+            switch (model) {
+                case nugus::ServoModel::MX64:
+                    return {31.16, 0.678, 6.16, 0.01195, 0.05, 0.0};
+                case nugus::ServoModel::MX106:
+                case nugus::ServoModel::XH540_W270:
+                    return {56.05, 1.655, 11.09, 0.0266, 0.05, 0.0};
+            }
+            return {};
+        }
 
     }  // namespace
+
+    RobotSpec nugus_robot() {
+        return nugus_robot(nugus::robot_files().urdf);
+    }
 
     RobotSpec nugus_robot(const std::filesystem::path& urdf) {
         RobotSpec spec;
         spec.urdf = load_urdf(urdf);
-        for (const auto& row : NUGUS) {
-            if (spec.urdf.joint(row.joint) == nullptr) {
-                throw Error(urdf.string() + ": not a NUgus: servo " + row.name + " needs joint '" + row.joint +
+
+        // servos in ServoID order with the joint ranges of robot/nugus/servos.yaml
+        for (const auto& s : nugus::SERVO_TABLE) {
+            const std::string joint(s.joint);
+            if (spec.urdf.joint(joint) == nullptr) {
+                throw Error(urdf.string() + ": not a NUgus: servo " + std::string(s.name) + " needs joint '" + joint +
                             "', which the file does not define");
             }
-            spec.servos.push_back({row.name, row.joint, row.parameters, row.lower, row.upper});
+            spec.servos.push_back({std::string(s.name), joint, simulated(s.model), s.lower, s.upper});
         }
+        spec.encoder_resolution = nugus::ENCODER_RESOLUTION;
+
+        // the IMU frame when the file has one (robot/nugus does), else the torso origin, which is the same place
+        spec.imu_link = spec.urdf.link("imu") != nullptr ? "imu" : spec.urdf.root;
+
+        // the head camera and its default lens (robot/nugus/camera.yaml), as the visualmesh lens vision uses
+        spec.camera_link = std::string(nugus::HEAD_CAMERA_FRAME);
+        const auto& lens = nugus::HEAD_CAMERA_RECTILINEAR;
+        spec.lens        = visualmesh::rectilinear_lens(lens.width, lens.height, lens.horizontal_fov);
+        spec.lens.centre = {-lens.centre_offset_px[0], -lens.centre_offset_px[1]};  // screen axes: left, up
+        spec.lens.k      = lens.k;
         return spec;
     }
 
     std::vector<double> nugus_stand_pose() {
-        // shoulder pitch 1.7 and elbow -0.7 put the arms down beside the torso
-        return {1.71, 1.71, -0.197, 0.197, -0.713, -0.713,  // shoulders and elbows
-                0.0,  0.0,  -0.163, 0.163, -0.904, -0.904,  // hip yaw, roll, pitch
-                1.20, 1.20, -0.51,  -0.51, 0.166,  -0.166,  // knee, ankle pitch, ankle roll
-                0.0,  0.0};                                 // head
+        // the mjlab stand keyframe (motion.md §7.3) with symmetric legs; arms down beside the torso
+        std::vector<double> q(nugus::SERVO_COUNT, 0.0);
+        auto set = [&q](nugus::ServoID id, double angle) { q[nugus::index(id)] = angle; };
+        using nugus::ServoID;
+        set(ServoID::R_SHOULDER_PITCH, 1.71);
+        set(ServoID::L_SHOULDER_PITCH, 1.71);
+        set(ServoID::R_SHOULDER_ROLL, -0.197);
+        set(ServoID::L_SHOULDER_ROLL, 0.197);
+        set(ServoID::R_ELBOW, -0.713);
+        set(ServoID::L_ELBOW, -0.713);
+        set(ServoID::R_HIP_ROLL, -0.163);
+        set(ServoID::L_HIP_ROLL, 0.163);
+        set(ServoID::R_HIP_PITCH, -0.904);
+        set(ServoID::L_HIP_PITCH, -0.904);
+        set(ServoID::R_KNEE, 1.20);
+        set(ServoID::L_KNEE, 1.20);
+        set(ServoID::R_ANKLE_PITCH, -0.51);
+        set(ServoID::L_ANKLE_PITCH, -0.51);
+        set(ServoID::R_ANKLE_ROLL, 0.166);
+        set(ServoID::L_ANKLE_ROLL, -0.166);
+        return q;
     }
 
 }  // namespace kestrel::sim

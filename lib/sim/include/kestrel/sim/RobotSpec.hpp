@@ -47,9 +47,12 @@ namespace kestrel::sim {
         double foot_friction      = 1.0;                    ///< sliding friction coefficient of the soles on turf
     };
 
-    /// The NUgus (robot/nugus): the URDF at `urdf`, its 20 servos in ServoID order with the simulated servo
-    /// parameters of motion.md §1.7 (mjlab PD gains, effort limits and armature per servo model) and the URDF's
-    /// left camera with the Webots-equivalent 640 x 480, 90 degree rectilinear lens.
+    /// The NUgus of robot/nugus: its URDF, its 20 servos in ServoID order (kestrel::nugus::SERVO_TABLE: joints and
+    /// ranges) with the simulated servo parameters of motion.md §1.7 (mjlab PD gains, effort limits and armature
+    /// per servo model), the encoder resolution, the `imu` frame and the head camera `left_camera` with its
+    /// default lens (640 x 480, 90 degree rectilinear, robot/nugus/camera.yaml).
+    RobotSpec nugus_robot();
+    /// The same with another URDF file (a variant of the NUgus); sim::Error if it lacks a NUgus joint.
     RobotSpec nugus_robot(const std::filesystem::path& urdf);
 
     /// The standing pose of the NUgus in ServoID order (rad): the mjlab stand keyframe with symmetric legs
