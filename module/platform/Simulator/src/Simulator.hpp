@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <memory>
+
+#include "kestrel/framework/Reactor.hpp"
+#include "kestrel/sim/Renderer.hpp"
+#include "kestrel/sim/World.hpp"
+
+namespace kestrel::config {
+    class Reader;
+}
+
+namespace kestrel::module::platform {
+
+    /// Simulator: one robot's platform in a simulated world (lib/sim). It turns servo targets into the world's
+    /// actuator commands and the world's sensors and head camera into messages. Time is the plant's simulated
+    /// clock, which a Lockstep keeps equal to physics time, so a run is reproducible.
+    ///
+    /// Consumes: message::platform::ServoTargets (Trigger) -> sim::World::set_servo
+    /// Emits:    message::platform::RawSensors every sensor_period,
+    ///           message::platform::GroundTruth with it (ground_truth: true),
+    ///           message::platform::Image of the head camera every camera_period (when a Renderer is given)
+    /// Config:   config/Simulator.yaml (SimulatorConfig); periods are read once at install, the other keys reload
+    class Simulator : public Reactor {
+    public:
+        /// Bridges robot `robot` of `world` to this plant; `renderer` (may be null: no images) renders its camera.
+        /// The world and renderer must outlive the plant.
+        Simulator(Environment environment, sim::World& world, int robot, sim::Renderer* renderer);
+
+    private:
+        struct State;
+        std::shared_ptr<State> state_;
+    };
+
+    /// Simulator.yaml
+    struct SimulatorConfig {
+        double sensor_period = 0.01;        ///< s, > 0
+        double camera_period = 1.0 / 30.0;  ///< s, 0 = no camera
+        bool labels          = false;       ///< render labels into Image
+        bool depth           = false;       ///< render depth into Image
+        bool ground_truth    = true;        ///< emit GroundTruth with RawSensors
+    };
+    void read(config::Reader& reader, SimulatorConfig& config);
+
+}  // namespace kestrel::module::platform

@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: MIT
+#include "Simulator.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "Lockstep.hpp"
+#include "kestrel/config/Config.hpp"
+#include "kestrel/framework/Configuration.hpp"
+#include "kestrel/message/platform.hpp"
+
+namespace kestrel::module::platform {
+    namespace {
+
+        using namespace std::chrono_literals;
+        using message::platform::GroundTruth;
+        using message::platform::Image;
+        using message::platform::RawSensors;
+        using message::platform::ServoTargets;
+
+        // records what the platform emits and, from 0.2 s on, turns the head to 0.6 rad (or makes every servo limp)
+        class Controller : public Reactor {
+        public:
+            Controller(Environment env, bool limp) : Reactor(std::move(env)) {
+                on<Trigger<RawSensors>>().then([this, limp](const RawSensors& s) {
+                    sensors.push_back(s);
+                    if (s.timestamp >= Clock::time_point(200ms) && !sent) {
+                        auto targets  = std::make_unique<ServoTargets>();
+                        targets->time = s.timestamp;
+                        if (limp) {
+                            for (int id = 0; id < 20; ++id) {
+                                targets->targets.push_back({id, 0.0, 1.0, false});
+                            }
+                        } else {
+                            targets->targets.push_back({18, 0.6, 1.0, true});
+                        }
+                        emit(std::move(targets));
+                        sent = true;
+                    }
+                });
+                on<Trigger<Image>>().then([this](const Image& i) { images.push_back(i); });
+                on<Trigger<GroundTruth>>().then([this](const GroundTruth& g) { truth.push_back(g); });
+            }
+            std::vector<RawSensors> sensors;
+            std::vector<Image> images;
+            std::vector<GroundTruth> truth;
+            bool sent = false;
+        };
+
+        struct Run {
+            std::unique_ptr<sim::World> world;
+            std::unique_ptr<sim::Renderer> renderer;
+            std::unique_ptr<PowerPlant> plant;
+            Controller* controller = nullptr;
+        };
+
+        Run start(const std::filesystem::path& config_root, bool limp, bool camera) {
+            sim::WorldDescription w;
+            w.robot = sim::nugus_robot();
+            w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(-1.0, 0.0, 0.0), sim::nugus_stand_pose()});
+            w.ball_position = Eigen::Vector3d(0.0, 0.0, w.ball.radius);
+            Run r;
+            r.world    = std::make_unique<sim::World>(w);
+            r.renderer = camera ? std::make_unique<sim::Renderer>(*r.world) : nullptr;
+            r.plant    = std::make_unique<PowerPlant>(PowerPlant::stepped());
+            r.plant->extension<ConfigurationService>().set_layers(ConfigurationLayers{config_root, "", "", "", 200ms});
+            r.controller = &r.plant->install<Controller>(limp);
+            r.plant->install<Simulator>(*r.world, 0, r.renderer.get());
+            r.plant->start();
+            return r;
+        }
+
+        const std::filesystem::path CONFIG =
+            std::filesystem::path(KESTREL_SOURCE_DIR) / "module/platform/Simulator/config";
+
+        TEST(Simulator, SensorsAndImagesAtTheirRatesOnPhysicsTime) {
+            auto r = start(CONFIG, false, true);
+            Lockstep lockstep(*r.world);
+            lockstep.add(*r.plant);
+            lockstep.run_for(1.0);
+            lockstep.step();  // the plant sees t = 1 s
+            const auto& sensors = r.controller->sensors;
+            ASSERT_EQ(sensors.size(), 100U);
+            for (std::size_t k = 0; k < sensors.size(); ++k) {
+                EXPECT_EQ(sensors[k].timestamp, Clock::time_point(10ms * static_cast<int>(k + 1)));
+                EXPECT_EQ(sensors[k].joint_position.size(), 20U);
+            }
+            EXPECT_EQ(r.controller->truth.size(), 100U);
+            // 30 Hz camera over one second
+            const auto& images = r.controller->images;
+            ASSERT_GE(images.size(), 29U);
+            ASSERT_LE(images.size(), 30U);
+            const Image& last = images.back();
+            EXPECT_EQ(last.width, 640);
+            EXPECT_EQ(last.rgb.size(), 640U * 480U * 3U);
+            EXPECT_TRUE(last.labels.empty());  // off in the default config
+            EXPECT_EQ(last.lens.focal_length, r.world->description().robot.lens.focal_length);
+            // the camera pose at exposure: torso pose times Htc is the ground-truth camera pose
+            const auto truth_at = std::find_if(r.controller->truth.begin(),
+                                               r.controller->truth.end(),
+                                               [&](const GroundTruth& g) { return g.timestamp == last.timestamp; });
+            ASSERT_NE(truth_at, r.controller->truth.end()) << "the last image and sensor reading are both at 1 s";
+            EXPECT_TRUE((truth_at->Hft * last.Htc).isApprox(last.Hfc, 1e-9));
+            EXPECT_GT(last.Htc.translation().z(), 0.25);  // the head camera is above the torso origin
+        }
+
+        TEST(Simulator, ServoTargetsMoveTheRobot) {
+            auto r = start(CONFIG, false, false);
+            Lockstep lockstep(*r.world);
+            lockstep.add(*r.plant);
+            lockstep.run_for(1.5);
+            EXPECT_TRUE(r.controller->sent);
+            EXPECT_NEAR(r.controller->sensors.back().joint_position[18], 0.6, 0.03);
+            EXPECT_NEAR(r.controller->sensors.front().joint_position[18], 0.0, 0.01);
+            EXPECT_GT(r.controller->truth.back().Hft.translation().z(), 0.4);  // still standing
+        }
+
+        TEST(Simulator, TorqueOffFalls) {
+            auto r = start(CONFIG, true, false);
+            Lockstep lockstep(*r.world);
+            lockstep.add(*r.plant);
+            lockstep.run_for(3.0);
+            EXPECT_LT(r.controller->truth.back().Hft.translation().z(), 0.3);
+        }
+
+        TEST(Simulator, RunsAreReproducible) {
+            auto a = start(CONFIG, false, false);
+            auto b = start(CONFIG, false, false);
+            for (auto* r : {&a, &b}) {
+                Lockstep lockstep(*r->world);
+                lockstep.add(*r->plant);
+                lockstep.run_for(0.8);
+            }
+            ASSERT_EQ(a.controller->sensors.size(), b.controller->sensors.size());
+            for (std::size_t k = 0; k < a.controller->sensors.size(); ++k) {
+                EXPECT_EQ(a.controller->sensors[k].joint_position, b.controller->sensors[k].joint_position);
+                EXPECT_EQ(a.controller->sensors[k].accelerometer, b.controller->sensors[k].accelerometer);
+            }
+        }
+
+        TEST(Simulator, BadConfigNamesFileAndKey) {
+            const auto dir = std::filesystem::temp_directory_path() / "kestrel_simulator_config_test";
+            std::filesystem::create_directories(dir);
+            std::ofstream(dir / "Simulator.yaml") << "sensor_period: 5\n";
+            try {
+                start(dir, false, false);
+                FAIL() << "a 5 s sensor period was accepted";
+            } catch (const config::Error& e) {
+                EXPECT_NE(std::string(e.what()).find("sensor_period"), std::string::npos) << e.what();
+            }
+            std::filesystem::remove_all(dir);
+        }
+
+    }  // namespace
+}  // namespace kestrel::module::platform
