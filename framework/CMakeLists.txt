@@ -16,3 +16,5 @@ kestrel_add_test(framework_Harness SOURCES tests/Harness_test.cpp DEPS kestrel::
 # the Configuration word (a word written with the extension hooks, on lib/config)
 kestrel_add_library(framework_config SOURCES src/Configuration.cpp PUBLIC kestrel::framework kestrel::config)
 kestrel_add_test(framework_Configuration SOURCES tests/Configuration_test.cpp DEPS kestrel::framework_config)
+
+kestrel_add_bench(framework SOURCES bench/framework_bench.cpp DEPS kestrel::framework)

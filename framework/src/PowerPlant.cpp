@@ -95,7 +95,8 @@ namespace kestrel {
         struct Timer {
             std::weak_ptr<Reaction> reaction;  ///< Every timers
             Clock::duration period{};
-            std::optional<Emission> delayed;  ///< delay emits
+            bool delay = false;  ///< a delay emit of `emission` (else an Every timer)
+            Emission emission;
         };
         using TimerKey = std::pair<Clock::time_point, std::uint64_t>;
         enum class State { INIT, RUNNING, STOPPING, STOPPED };
@@ -130,6 +131,7 @@ namespace kestrel {
         std::array<std::deque<std::unique_ptr<Task>>, BANDS> pool;
         std::array<std::deque<std::unique_ptr<Task>>, BANDS> main;
         std::size_t queued = 0;
+        std::atomic<std::size_t> pool_queued{0};  ///< readable without the lock, for spinning workers
         std::unordered_map<TypeKey, int> groups_held;
         int running          = 0;
         int sleepers         = 0;
@@ -221,6 +223,9 @@ namespace kestrel {
                     auto& queues       = on_main ? main : pool;
                     queues.at(band_of(task->priority)).push_back(std::move(task));
                     ++queued;
+                    if (!on_main) {
+                        pool_queued.fetch_add(1, std::memory_order_release);
+                    }
                     if (on_main) {
                         main_cv.notify_one();
                     } else if (sleepers > 0) {
@@ -289,6 +294,7 @@ namespace kestrel {
 
         /// highest band first, FIFO within a band, skipping tasks whose groups are full (they wait in place)
         std::unique_ptr<Task> pop(std::array<std::deque<std::unique_ptr<Task>>, BANDS>& queues, bool use_groups) {
+            const bool from_pool = &queues == &pool;
             for (auto& queue : queues) {
                 for (auto it = queue.begin(); it != queue.end(); ++it) {
                     if (use_groups && !groups_free(**it)) {
@@ -297,6 +303,9 @@ namespace kestrel {
                     std::unique_ptr<Task> task = std::move(*it);
                     queue.erase(it);
                     --queued;
+                    if (from_pool) {
+                        pool_queued.fetch_sub(1, std::memory_order_release);
+                    }
                     ++running;
                     for (const auto& [key, concurrency] : task->reaction->groups_) {
                         ++groups_held[key];
@@ -375,6 +384,29 @@ namespace kestrel {
             }
         }
 
+        /// lock held on entry and exit; true if work appeared within the spin budget
+        bool spin_for_work(std::unique_lock<std::mutex>& lock) {
+            const auto budget = plant.options_.spin;
+            if (budget.count() <= 0 || state != State::RUNNING) {
+                return false;
+            }
+            const std::size_t blocked =
+                pool_queued.load(std::memory_order_relaxed);  // group-blocked tasks are not new work
+            lock.unlock();
+            const auto end = std::chrono::steady_clock::now() + budget;
+            bool found     = false;
+            while (!found && std::chrono::steady_clock::now() < end) {
+                for (int i = 0; i < 64 && !found; ++i) {
+                    found = pool_queued.load(std::memory_order_acquire) > blocked;
+#if defined(__x86_64__) || defined(__i386__)
+                    __builtin_ia32_pause();
+#endif
+                }
+            }
+            lock.lock();
+            return found;
+        }
+
         void main_loop() {
             std::unique_lock lock(mutex);
             while (true) {
@@ -449,7 +481,7 @@ namespace kestrel {
             auto node                   = timers.extract(timers.begin());
             const Clock::time_point due = node.key().first;
             Timer timer                 = std::move(node.mapped());
-            if (!timer.delayed) {
+            if (!timer.delay) {
                 auto r = timer.reaction.lock();
                 if (!r || !r->bound()) {
                     return std::pair{due, Timer{}};
@@ -461,8 +493,8 @@ namespace kestrel {
 
         /// run one due timer (lock not held)
         void fire(Timer& timer) {
-            if (timer.delayed) {
-                plant.emit_erased(Scope::LOCAL, *timer.delayed);
+            if (timer.delay) {
+                plant.emit_erased(Scope::LOCAL, timer.emission);
                 bool idle = false;
                 {
                     const std::lock_guard lock(mutex);
@@ -507,7 +539,7 @@ namespace kestrel {
         void arm_every() {
             const auto now = plant.clock_.now();
             for (auto& [reaction, period] : unarmed_every) {
-                add_timer(now + period, Timer{reaction, period, std::nullopt});
+                add_timer(now + period, Timer{reaction, period, false, {}});
             }
             unarmed_every.clear();
         }
@@ -695,6 +727,9 @@ namespace kestrel {
                             dropped.push_back(std::move(t));
                         }
                         s.queued -= q.size();
+                        if (queues == &s.pool) {
+                            s.pool_queued.fetch_sub(q.size(), std::memory_order_release);
+                        }
                         q.clear();
                     }
                 }
@@ -856,7 +891,7 @@ namespace kestrel {
             return;
         }
         ++s.pending_delays;
-        s.add_timer(when, Impl::Timer{{}, {}, std::move(emission)});
+        s.add_timer(when, Impl::Timer{{}, {}, true, std::move(emission)});
     }
 
     std::shared_ptr<const void> PowerPlant::latest(TypeKey type) const {
@@ -939,7 +974,7 @@ namespace kestrel {
         if (s.state == Impl::State::INIT) {
             s.unarmed_every.emplace_back(reaction, period);
         } else if (s.state == Impl::State::RUNNING) {
-            s.add_timer(clock_.now() + period, Impl::Timer{reaction, period, std::nullopt});
+            s.add_timer(clock_.now() + period, Impl::Timer{reaction, period, false, {}});
         }
     }
 

@@ -57,6 +57,9 @@ namespace kestrel {
         bool statistics = true;
         /// Display level of newly installed reactors.
         LogLevel log_level = INFO;
+        /// How long an idle worker spins for new work before it sleeps (THREADED). Spinning turns a queued emit's
+        /// wake-up from a futex round trip (tens of microseconds) into well under one; zero never spins.
+        std::chrono::microseconds spin{50};
     };
 
     class Reactor;

@@ -1,0 +1,205 @@
+// SPDX-License-Identifier: MIT
+// Runtime benchmarks: emit->callback latency (inline and queued), throughput on one worker, zero-copy hand-off of a
+// 6 MB image, and the cost of a With<> lookup. NUClear is not packaged for Debian, so its figures (from the issue)
+// are quoted in docs/benchmarks.md rather than measured here.
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <thread>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "kestrel/framework/Reactor.hpp"
+
+using namespace kestrel;
+
+namespace {
+
+    /// 64-byte message carrying its emit time
+    struct Msg64 {
+        std::int64_t sent_ns = 0;
+        std::array<std::int64_t, 7> payload{};
+    };
+    static_assert(sizeof(Msg64) == 64);
+    struct Other {
+        double value = 1.0;
+    };
+    struct Image {
+        std::vector<std::uint8_t> pixels;
+    };
+
+    std::int64_t steady_ns() {
+        return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+            .count();
+    }
+
+    void percentiles(benchmark::State& state, std::vector<std::int64_t>& samples) {
+        if (samples.empty()) {
+            return;
+        }
+        std::sort(samples.begin(), samples.end());
+        state.counters["p50_ns"] = static_cast<double>(samples[samples.size() / 2]);
+        state.counters["p99_ns"] = static_cast<double>(samples[samples.size() * 99 / 100]);
+    }
+
+    class Sink : public Reactor {
+    public:
+        explicit Sink(Environment env) : Reactor(std::move(env)) {
+            on<Trigger<Msg64>>().then([this](const Msg64& m) {
+                last_latency = steady_ns() - m.sent_ns;
+                received.fetch_add(1, std::memory_order_release);
+            });
+        }
+        std::int64_t last_latency = 0;
+        std::atomic<std::uint64_t> received{0};
+    };
+
+    class SinkWith : public Reactor {
+    public:
+        explicit SinkWith(Environment env, bool with) : Reactor(std::move(env)) {
+            if (with) {
+                on<Trigger<Msg64>, With<Other>>().then([this](const Msg64& m, const Other& o) {
+                    sum += m.payload[0] + static_cast<std::int64_t>(o.value);
+                });
+            } else {
+                on<Trigger<Msg64>>().then([this](const Msg64& m) { sum += m.payload[0]; });
+            }
+        }
+        std::int64_t sum = 0;
+    };
+
+    /// inline emit -> callback on the same thread; per-emit latency percentiles
+    void BM_InlineEmitToCallback(benchmark::State& state) {
+        PowerPlant::Options options = PowerPlant::stepped();
+        options.statistics          = state.range(0) != 0;
+        PowerPlant plant(options);
+        auto& sink = plant.install<Sink>();
+        plant.start();
+        std::vector<std::int64_t> samples;
+        samples.reserve(1 << 20);
+        for (auto _ : state) {
+            auto m     = std::make_unique<Msg64>();
+            m->sent_ns = steady_ns();
+            plant.emit<Scope::INLINE>(std::move(m));
+            if (samples.size() < samples.capacity()) {
+                samples.push_back(sink.last_latency);
+            }
+        }
+        percentiles(state, samples);
+        state.SetLabel(options.statistics ? "statistics on" : "statistics off");
+    }
+    BENCHMARK(BM_InlineEmitToCallback)->Arg(1)->Arg(0);
+
+    /// LOCAL emit from another thread -> callback on a one-worker threaded plant, one message in flight at a time
+    void BM_QueuedEmitToCallback(benchmark::State& state) {
+        PowerPlant::Options options;
+        options.threads = 1;
+        options.spin    = std::chrono::microseconds(state.range(0));
+        PowerPlant plant(options);
+        auto& sink = plant.install<Sink>();
+        std::thread runner([&] { plant.start(); });
+        while (!plant.running()) {
+            std::this_thread::yield();
+        }
+        std::vector<std::int64_t> samples;
+        samples.reserve(1 << 20);
+        std::uint64_t expected = 0;
+        for (auto _ : state) {
+            auto m     = std::make_unique<Msg64>();
+            m->sent_ns = steady_ns();
+            plant.emit(std::move(m));
+            ++expected;
+            while (sink.received.load(std::memory_order_acquire) != expected) {
+            }
+            if (samples.size() < samples.capacity()) {
+                samples.push_back(sink.last_latency);
+            }
+        }
+        plant.shutdown();
+        runner.join();
+        percentiles(state, samples);
+        state.SetLabel(state.range(0) > 0 ? "worker spins 50 us before sleeping" : "worker sleeps at once");
+    }
+    BENCHMARK(BM_QueuedEmitToCallback)->Arg(50)->Arg(0)->UseRealTime();
+
+    /// messages per second end to end: one producer thread, one worker
+    void BM_Throughput(benchmark::State& state) {
+        PowerPlant::Options options;
+        options.threads = 1;
+        PowerPlant plant(options);
+        auto& sink = plant.install<Sink>();
+        std::thread runner([&] { plant.start(); });
+        while (!plant.running()) {
+            std::this_thread::yield();
+        }
+        constexpr std::uint64_t BATCH = 10000;
+        std::uint64_t expected        = 0;
+        for (auto _ : state) {
+            for (std::uint64_t i = 0; i < BATCH; ++i) {
+                plant.emit(std::make_unique<Msg64>());
+            }
+            expected += BATCH;
+            while (sink.received.load(std::memory_order_acquire) != expected) {
+                std::this_thread::yield();
+            }
+        }
+        plant.shutdown();
+        runner.join();
+        state.SetItemsProcessed(static_cast<std::int64_t>(expected));
+    }
+    BENCHMARK(BM_Throughput)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+    /// hand-off of an image of range(0) bytes, inline emit -> callback: time must not depend on size (the image is
+    /// shared, never copied). Manual timing of the emit alone: images are made and freed outside it.
+    void BM_ImageHandOff(benchmark::State& state) {
+        PowerPlant plant(PowerPlant::stepped());
+        struct Viewer : Reactor {
+            explicit Viewer(Environment env) : Reactor(std::move(env)) {
+                on<Trigger<Image>>().then(
+                    [this](std::shared_ptr<const Image> image) { kept.push_back(std::move(image)); });
+            }
+            std::vector<std::shared_ptr<const Image>> kept;
+        };
+        auto& viewer = plant.install<Viewer>();
+        plant.start();
+        const auto bytes = static_cast<std::size_t>(state.range(0));
+        std::vector<std::unique_ptr<Image>> ready;
+        std::shared_ptr<const Image> held;  // the store's latest, so replacing it frees nothing inside the timing
+        for (auto _ : state) {
+            if (ready.empty()) {
+                held = plant.get<Image>();
+                viewer.kept.clear();
+                for (int i = 0; i < 32; ++i) {
+                    ready.push_back(std::make_unique<Image>(Image{std::vector<std::uint8_t>(bytes, 1)}));
+                }
+            }
+            auto image = std::move(ready.back());
+            ready.pop_back();
+            const auto t0 = std::chrono::steady_clock::now();
+            plant.emit<Scope::INLINE>(std::move(image));
+            const auto t1 = std::chrono::steady_clock::now();
+            state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
+        }
+        state.SetLabel(std::to_string(bytes) + " bytes");
+    }
+    BENCHMARK(BM_ImageHandOff)->Arg(64)->Arg(600 * 1024)->Arg(6 * 1024 * 1024)->UseManualTime();
+
+    /// inline emit with and without a With<> co-datum: the difference is the cost of the lookup
+    void BM_WithLookup(benchmark::State& state) {
+        PowerPlant plant(PowerPlant::stepped());
+        plant.install<SinkWith>(state.range(0) != 0);
+        plant.start();
+        plant.emit<Scope::INLINE>(std::make_unique<Other>());
+        for (auto _ : state) {
+            plant.emit<Scope::INLINE>(std::make_unique<Msg64>());
+        }
+        state.SetLabel(state.range(0) != 0 ? "Trigger<Msg64>, With<Other>" : "Trigger<Msg64>");
+    }
+    BENCHMARK(BM_WithLookup)->Arg(0)->Arg(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();
