@@ -8,6 +8,10 @@
 
 namespace kestrel::filter {
 
+    namespace {
+        constexpr double GRAVITY = 9.81;  ///< m/s^2
+    }                                     // namespace
+
     SensorFusion::SensorFusion(const SensorFusionConfig& config)
         : config_(config), mahony_(config.mahony), yaw_(config.yaw), foot_down_(config.foot_down), fall_(config.fall) {}
 
@@ -24,12 +28,20 @@ namespace kestrel::filter {
     }
 
     void SensorFusion::update(const SensorFusionInput& in) {
-        if (!started_ && in.accelerometer.norm() > 1e-6) {
-            // cold start: roll and pitch straight from gravity, so the filter does not spend seconds converging
-            const Eigen::Vector3d& a = in.accelerometer;
-            const double roll        = std::atan2(a.y(), a.z());
-            const double pitch       = std::atan2(-a.x(), std::hypot(a.y(), a.z()));
-            mahony_.reset(Eigen::Quaterniond(math::rpy_to_rotation({roll, pitch, 0.0})));
+        // roll and pitch straight from gravity on a cold start, and whenever a robot at rest disagrees grossly with
+        // the estimate (it was picked up and laid down): the gain-limited correction would take seconds
+        const Eigen::Vector3d& a = in.accelerometer;
+        const double g           = a.norm();
+        if (g > 1e-6) {
+            const Eigen::Vector3d predicted_up = mahony_.Rwt().conjugate() * Eigen::Vector3d::UnitZ();
+            const double disagreement          = std::acos(std::clamp(predicted_up.dot(a / g), -1.0, 1.0));
+            const bool at_rest                 = in.quasi_static && std::abs(g - GRAVITY) < 1.0;
+            if (!started_ || (at_rest && disagreement > config_.reseed_angle)) {
+                const double yaw   = started_ ? math::rotation_to_rpy(mahony_.Rwt().toRotationMatrix()).z() : 0.0;
+                const double roll  = std::atan2(a.y(), a.z());
+                const double pitch = std::atan2(-a.x(), std::hypot(a.y(), a.z()));
+                mahony_.reset(Eigen::Quaterniond(math::rpy_to_rotation({roll, pitch, yaw})));
+            }
         }
         // attitude: trust gravity more while standing still
         const double kp = in.quasi_static ? config_.mahony.kp_standing : config_.mahony.kp_dynamic;
@@ -67,8 +79,8 @@ namespace kestrel::filter {
         } else {
             const Eigen::Vector3d raw = (odometry_.Hwt().translation() - before) / in.dt;
             for (int i = 0; i < 2; ++i) {
-                const double a = std::min(1.0, in.dt / config_.velocity_time_constant[i]);
-                velocity_[i]   = a * raw[i] + (1.0 - a) * velocity_[i];
+                const double k = std::min(1.0, in.dt / config_.velocity_time_constant[i]);
+                velocity_[i]   = k * raw[i] + (1.0 - k) * velocity_[i];
             }
             velocity_.z() = raw.z();
         }

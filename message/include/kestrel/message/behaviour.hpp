@@ -14,19 +14,24 @@ namespace kestrel::message::behaviour {
         Value value = UNKNOWN;
 
         constexpr Stability() = default;
-        constexpr Stability(Value v) : value(v) {}  // NOLINT(google-explicit-constructor): a smart enum
+        constexpr Stability(Value v) : value(v) {}        // NOLINT(google-explicit-constructor): a smart enum
         constexpr operator int() const { return value; }  // NOLINT(google-explicit-constructor)
-        friend constexpr bool operator==(Stability a, Stability b) { return a.value == b.value; }
     };
 
     [[nodiscard]] constexpr std::string_view to_string(Stability s) {
         switch (s.value) {
-            case Stability::UNKNOWN: return "UNKNOWN";
-            case Stability::FALLEN: return "FALLEN";
-            case Stability::FALLING: return "FALLING";
-            case Stability::DYNAMIC: return "DYNAMIC";
-            case Stability::STATIC: return "STATIC";
-            case Stability::STANDING: return "STANDING";
+            case Stability::UNKNOWN:
+                return "UNKNOWN";
+            case Stability::FALLEN:
+                return "FALLEN";
+            case Stability::FALLING:
+                return "FALLING";
+            case Stability::DYNAMIC:
+                return "DYNAMIC";
+            case Stability::STATIC:
+                return "STATIC";
+            case Stability::STANDING:
+                return "STANDING";
         }
         return "?";
     }

@@ -22,6 +22,8 @@ namespace kestrel::filter {
         FallDetectorConfig fall{};
         /// s, time constants of the velocity low-pass (x, y); state_estimation.md 1.4
         Eigen::Vector2d velocity_time_constant{0.05, 0.05};
+        /// rad: at rest, an accelerometer this far from the estimated "up" re-seeds roll and pitch from gravity
+        double reseed_angle = 0.5;
     };
 
     /// One tick of proprioception.

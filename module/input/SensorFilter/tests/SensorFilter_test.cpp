@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: MIT
+#include "SensorFilter.hpp"
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "Lockstep.hpp"
+#include "Simulator.hpp"
+#include "kestrel/config/Config.hpp"
+#include "kestrel/framework/Configuration.hpp"
+#include "kestrel/math/Rotation.hpp"
+#include "kestrel/message/behaviour.hpp"
+#include "kestrel/message/input.hpp"
+
+namespace kestrel::module::input {
+    namespace {
+
+        using namespace std::chrono_literals;
+        using message::behaviour::Stability;
+        using message::input::Sensors;
+        using message::input::SensorsHistory;
+
+        class Recorder : public Reactor {
+        public:
+            explicit Recorder(Environment env) : Reactor(std::move(env)) {
+                on<Trigger<Sensors>>().then([this](const Sensors& s) { sensors.push_back(s); });
+                on<Trigger<SensorsHistory>>().then([this](const SensorsHistory& h) { history = h; });
+                on<Trigger<Stability>>().then([this](const Stability& s) { stability.push_back(s); });
+            }
+            std::vector<Sensors> sensors;
+            SensorsHistory history;
+            std::vector<Stability> stability;
+        };
+
+        struct Run {
+            std::unique_ptr<sim::World> world;
+            std::unique_ptr<PowerPlant> plant;
+            Recorder* recorder = nullptr;
+        };
+
+        Run start() {
+            sim::WorldDescription w;
+            w.robot = sim::nugus_robot();
+            w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(-1.0, 0.0, 0.0), sim::nugus_stand_pose()});
+            Run r;
+            r.world = std::make_unique<sim::World>(w);
+            r.plant = std::make_unique<PowerPlant>(PowerPlant::stepped());
+            r.plant->extension<ConfigurationService>().set_layers(ConfigurationLayers{
+                std::filesystem::path(KESTREL_SOURCE_DIR) / "module/input/SensorFilter/config", "", "", "", 200ms});
+            r.recorder = &r.plant->install<Recorder>();
+            r.plant->install<SensorFilter>();
+            r.plant->install<platform::Simulator>(*r.world, 0, nullptr);
+            r.plant->start();
+            return r;
+        }
+
+        TEST(SensorFilter, StandingRobotHasBothFeetDownAndTheTrueAttitude) {
+            auto r = start();
+            platform::Lockstep lockstep(*r.world);
+            lockstep.add(*r.plant);
+            lockstep.run_for(1.5);
+            const auto& sensors = r.recorder->sensors;
+            ASSERT_GE(sensors.size(), 149U);
+            const Sensors& last = sensors.back();
+            EXPECT_TRUE(last.feet[0].down);
+            EXPECT_TRUE(last.feet[1].down);
+            EXPECT_EQ(last.planted_phase, message::input::PlantedPhase::DOUBLE);
+            ASSERT_TRUE(last.Hft_ground_truth.has_value());
+            // roll and pitch against the simulator, the torso height above the soles against the true height
+            const Eigen::Vector3d truth = math::rotation_to_rpy(last.Hft_ground_truth->linear());
+            const Eigen::Vector3d est   = math::rotation_to_rpy(last.Htw.inverse().linear());
+            EXPECT_NEAR(est.x(), truth.x(), 0.01);
+            EXPECT_NEAR(est.y(), truth.y(), 0.01);
+            EXPECT_NEAR(last.Htw.inverse().translation().z(), last.Hft_ground_truth->translation().z(), 0.01);
+            EXPECT_EQ(last.stability, Stability::UNKNOWN);
+            EXPECT_TRUE(r.recorder->stability.empty());
+            // history: the newest sample is the latest odometry, and an in-between time interpolates
+            ASSERT_EQ(r.recorder->history.samples.size(), 100U);
+            EXPECT_TRUE(r.recorder->history.Htw_at(last.timestamp)->isApprox(last.Htw));
+            EXPECT_TRUE(r.recorder->history.Htw_at(last.timestamp - 15ms).has_value());
+            EXPECT_FALSE(r.recorder->history.Htw_at(last.timestamp + 1ms).has_value());
+        }
+
+        TEST(SensorFilter, DetectsAFallWithinHalfASecond) {
+            auto r = start();
+            platform::Lockstep lockstep(*r.world);
+            lockstep.add(*r.plant);
+            lockstep.run_for(0.5);
+            // the robot is laid on its back, at rest
+            Eigen::Isometry3d Hft = Eigen::Isometry3d::Identity();
+            Hft.linear()          = Eigen::AngleAxisd(-1.5, Eigen::Vector3d::UnitY()).toRotationMatrix();
+            Hft.translation()     = Eigen::Vector3d(-1.0, 0.0, 0.15);
+            r.world->place_robot(0, Hft, sim::nugus_stand_pose());
+            lockstep.run_for(0.5);
+            ASSERT_FALSE(r.recorder->stability.empty());
+            EXPECT_EQ(r.recorder->stability.back(), Stability::FALLEN);
+            EXPECT_EQ(r.recorder->sensors.back().stability, Stability::FALLEN);
+        }
+
+        TEST(SensorFilter, ConfigErrorsNameTheKey) {
+            const auto doc =
+                config::Document::from_string("foot_down:\n  load_up: 20\n  load_down: 10\n", "SensorFilter.yaml");
+            try {
+                (void)config::read<SensorFilterConfig>(doc);
+                FAIL() << "no error";
+            } catch (const config::Error& e) {
+                EXPECT_NE(std::string(e.what()).find("foot_down.load_up"), std::string::npos) << e.what();
+            }
+            // the shipped file reads
+            EXPECT_NO_THROW((void)config::read_file<SensorFilterConfig>(
+                std::filesystem::path(KESTREL_SOURCE_DIR) / "module/input/SensorFilter/config/SensorFilter.yaml"));
+        }
+
+    }  // namespace
+}  // namespace kestrel::module::input
