@@ -12,7 +12,7 @@ namespace kestrel::script {
         struct RawTarget {
             std::string servo;
             double position = 0.0;
-            double gain     = 10.0;
+            double gain     = 1.0;
             double torque   = 1.0;
             std::string path;
         };
@@ -34,7 +34,7 @@ namespace kestrel::script {
             }
             r.field("servo", t.servo)
                 .field("position", t.position, config::Range{-6.3, 6.3}, "rad")
-                .field("gain", t.gain, config::Range{0.0, 1000.0})
+                .field("gain", t.gain, config::Range{0.0, 1.0})
                 .field("torque", t.torque, config::Range{0.0, 1.0});
         }
         void read(config::Reader& r, RawFrame& f) {

@@ -27,7 +27,7 @@ namespace kestrel::script {
 frames:
   - duration: 0.5
     targets:
-      - { servo: L_KNEE, position: 1.2, gain: 7, torque: 0.0 }
+      - { servo: L_KNEE, position: 1.2, gain: 0.7, torque: 0.0 }
       - { servo: HEAD_YAW, position: -0.3 }
   - duration: 1.5
     targets: []
@@ -39,10 +39,10 @@ frames:
             ASSERT_EQ(s.frames[0].targets.size(), 2U);
             EXPECT_EQ(s.frames[0].targets[0].servo, 1U);
             EXPECT_DOUBLE_EQ(s.frames[0].targets[0].position, 1.2);
-            EXPECT_DOUBLE_EQ(s.frames[0].targets[0].gain, 7.0);
+            EXPECT_DOUBLE_EQ(s.frames[0].targets[0].gain, 0.7);
             EXPECT_DOUBLE_EQ(s.frames[0].targets[0].torque, 0.0);
             EXPECT_EQ(s.frames[0].targets[1].servo, 2U);
-            EXPECT_DOUBLE_EQ(s.frames[0].targets[1].gain, 10.0);  // defaults
+            EXPECT_DOUBLE_EQ(s.frames[0].targets[1].gain, 1.0);  // defaults
             EXPECT_DOUBLE_EQ(s.frames[0].targets[1].torque, 1.0);
             EXPECT_DOUBLE_EQ(s.duration(), 2.0);
         }

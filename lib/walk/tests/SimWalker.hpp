@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "kestrel/config/Config.hpp"
 #include "kestrel/kinematics/RobotModel.hpp"
 #include "kestrel/kinematics/UrdfParser.hpp"
 #include "kestrel/nugus/RobotFiles.hpp"
@@ -13,6 +14,7 @@
 #include "kestrel/sim/World.hpp"
 #include "kestrel/walk/LegSolver.hpp"
 #include "kestrel/walk/VelocityLimiter.hpp"
+#include "kestrel/walk/WalkConfig_config.hpp"
 #include "kestrel/walk/WalkGenerator.hpp"
 
 namespace kestrel::walk::test {
@@ -26,15 +28,33 @@ namespace kestrel::walk::test {
         return joints;
     }
 
-    /// Arms held beside the torso while walking (motion.md 2.2), head straight.
+    /// The shipped Walk.yaml: the walk parameters and the arm pose.
+    struct WalkFile {
+        WalkConfig walk{};
+        double shoulder_pitch = 1.7;   ///< rad
+        double shoulder_roll  = 0.2;   ///< rad, outwards
+        double elbow          = -0.7;  ///< rad
+    };
+    inline void read(config::Reader& r, WalkFile& f) {
+        r.object("walk", f.walk).section("arms", [&](config::Reader& a) {
+            a.field("shoulder_pitch", f.shoulder_pitch).field("shoulder_roll", f.shoulder_roll).field("elbow", f.elbow);
+        });
+    }
+    inline WalkFile walk_file() {
+        return config::read_file<WalkFile>(std::filesystem::path(KESTREL_SOURCE_DIR) /
+                                           "module/skill/Walk/config/Walk.yaml");
+    }
+
+    /// Arms held beside the torso while walking (Walk.yaml arms), head straight.
     inline void walking_arms(std::vector<double>& q) {
         using nugus::ServoID;
-        q[nugus::index(ServoID::R_SHOULDER_PITCH)] = 1.7;
-        q[nugus::index(ServoID::L_SHOULDER_PITCH)] = 1.7;
-        q[nugus::index(ServoID::R_SHOULDER_ROLL)]  = -0.2;
-        q[nugus::index(ServoID::L_SHOULDER_ROLL)]  = 0.2;
-        q[nugus::index(ServoID::R_ELBOW)]          = -0.7;
-        q[nugus::index(ServoID::L_ELBOW)]          = -0.7;
+        const WalkFile f                           = walk_file();
+        q[nugus::index(ServoID::R_SHOULDER_PITCH)] = f.shoulder_pitch;
+        q[nugus::index(ServoID::L_SHOULDER_PITCH)] = f.shoulder_pitch;
+        q[nugus::index(ServoID::R_SHOULDER_ROLL)]  = -f.shoulder_roll;
+        q[nugus::index(ServoID::L_SHOULDER_ROLL)]  = f.shoulder_roll;
+        q[nugus::index(ServoID::R_ELBOW)]          = f.elbow;
+        q[nugus::index(ServoID::L_ELBOW)]          = f.elbow;
         q[nugus::index(ServoID::HEAD_YAW)]         = 0.0;
         q[nugus::index(ServoID::HEAD_PITCH)]       = 0.0;
     }
@@ -45,7 +65,10 @@ namespace kestrel::walk::test {
         static constexpr double CONTROL_DT = 0.01;  ///< s
         static constexpr int SUBSTEPS      = 5;     ///< physics steps per control tick
 
-        explicit SimWalker(const WalkConfig& config = {}, std::uint64_t seed = 0, sim::NoiseDescription noise = {})
+        /// The robot with the shipped Walk.yaml parameters.
+        explicit SimWalker(std::uint64_t seed = 0, sim::NoiseDescription noise = {})
+            : SimWalker(walk_file().walk, seed, noise) {}
+        explicit SimWalker(const WalkConfig& config, std::uint64_t seed = 0, sim::NoiseDescription noise = {})
             : model_(kinematics::parse_urdf_file(nugus::robot_files().urdf)),
               walk_(config),
               limiter_(config.acceleration),
@@ -89,9 +112,10 @@ namespace kestrel::walk::test {
             walking_arms(targets_);
             legs_.solve(walk_.foot_pose(Side::LEFT), walk_.foot_pose(Side::RIGHT), targets_);
             sim::WorldDescription w;
-            w.robot = sim::nugus_robot(nugus::robot_files().urdf);
-            w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(-3.0, 0.0, 0.0), targets_});
-            w.ball_position = Eigen::Vector3d(4.0, 2.5, w.ball.radius);  // out of the way
+            w.robot = sim::nugus_robot();
+            // beside the field's long axis (y = -2.2 m): no goal in the way however far it walks either way
+            w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(-1.0, -2.2, 0.0), targets_});
+            w.ball_position = Eigen::Vector3d(0.0, 2.5, w.ball.radius);  // out of the way
             w.seed          = seed;
             w.noise         = noise;
             return w;

@@ -19,9 +19,10 @@ namespace kestrel::script {
     ///     frames:
     ///       - duration: 0.5            # s, time to reach this frame from the previous one
     ///         targets:
-    ///           - { servo: R_HIP_PITCH, position: -0.5, gain: 10, torque: 1.0 }
+    ///           - { servo: R_HIP_PITCH, position: -0.5, gain: 0.8, torque: 1.0 }
     ///
-    /// `servo` is a name from servo_names (index = servo index); gain defaults to 10 and torque to 1 (0 = limp).
+    /// `servo` is a name from servo_names (index = servo index); gain is a fraction of the servo's nominal gain
+    /// (default 1) and torque a fraction of full torque (default 1; 0 = limp).
     /// Any problem is a config::Error naming the file and key path (e.g. "frames[2].targets[0].servo").
     [[nodiscard]] Script read_script(const config::Document& document,
                                      std::span<const std::string_view> servo_names,
