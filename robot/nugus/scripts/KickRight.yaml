@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: MIT
 # Kick with the right foot: shift the torso over the left foot, lift and draw back the right foot, swing it
-# through the ball in front of it, retract, set it down, return to the walk's stand pose. Leg angles from the
-# leg IK of sole targets (torso 0.41 m high, 11.5 cm over the left sole; swing from 6 cm behind to 16 cm ahead
-# at 4-5 cm height), timed in the simulator. KickLeft.yaml is its mirror image.
+# through a ball 0.22 m in front of the sole, retract slowly (a fast retract spins the stance foot), set it down,
+# return to the walk's stand pose. Leg angles are the leg IK of sole targets (torso 0.40 m high and 10 cm over
+# the left sole; swing from 12 cm behind at 7 cm height to 22 cm ahead at 8 cm), timed in the simulator, where
+# the ball rolls about 1.3 m. KickLeft.yaml is its mirror image.
 frames:
   - duration: 1.0
     targets:
@@ -12,80 +13,76 @@ frames:
       - { servo: L_SHOULDER_ROLL, position: 0.2000, gain: 1.0 }
       - { servo: R_ELBOW, position: -0.7000, gain: 1.0 }
       - { servo: L_ELBOW, position: -0.7000, gain: 1.0 }
-      - { servo: R_HIP_YAW, position: -0.1265, gain: 1.0 }
-      - { servo: L_HIP_YAW, position: -0.0228, gain: 1.0 }
-      - { servo: R_HIP_ROLL, position: -0.5358, gain: 1.0 }
-      - { servo: L_HIP_ROLL, position: -0.1070, gain: 1.0 }
-      - { servo: R_HIP_PITCH, position: -0.9434, gain: 1.0 }
-      - { servo: L_HIP_PITCH, position: -1.1222, gain: 1.0 }
-      - { servo: R_KNEE, position: 1.2175, gain: 1.0 }
-      - { servo: L_KNEE, position: 1.6741, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: -0.5183, gain: 1.0 }
-      - { servo: L_ANKLE_PITCH, position: -0.7626, gain: 1.0 }
-      - { servo: R_ANKLE_ROLL, position: 0.5491, gain: 1.0 }
-      - { servo: L_ANKLE_ROLL, position: 0.1094, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: -0.1733, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: -0.0142, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.5121, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: -0.0462, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.1268, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: -1.2676, gain: 1.0 }
+      - { servo: R_KNEE, position: 1.3649, gain: 1.0 }
+      - { servo: L_KNEE, position: 1.7642, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -0.5814, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -0.7947, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.5382, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: 0.0484, gain: 1.0 }
       - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
       - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
   - duration: 0.6
     targets:
-      - { servo: R_HIP_YAW, position: -0.1682, gain: 1.0 }
-      - { servo: L_HIP_YAW, position: -0.0228, gain: 1.0 }
-      - { servo: R_HIP_ROLL, position: -0.6673, gain: 1.0 }
-      - { servo: L_HIP_ROLL, position: -0.1070, gain: 1.0 }
-      - { servo: R_HIP_PITCH, position: -0.6715, gain: 1.0 }
-      - { servo: L_HIP_PITCH, position: -1.1222, gain: 1.0 }
-      - { servo: R_KNEE, position: 1.5054, gain: 1.0 }
-      - { servo: L_KNEE, position: 1.6741, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: -1.1017, gain: 1.0 }
-      - { servo: L_ANKLE_PITCH, position: -0.7626, gain: 1.0 }
-      - { servo: R_ANKLE_ROLL, position: 0.6850, gain: 1.0 }
-      - { servo: L_ANKLE_ROLL, position: 0.1094, gain: 1.0 }
-  - duration: 0.2
+      - { servo: R_HIP_YAW, position: -0.2225, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: -0.0142, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.6234, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: -0.0462, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -0.8995, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: -1.2676, gain: 1.0 }
+      - { servo: R_KNEE, position: 1.6435, gain: 1.0 }
+      - { servo: L_KNEE, position: 1.7642, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -1.1136, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -0.7947, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.6569, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: 0.0484, gain: 1.0 }
+  - duration: 0.1
     targets:
-      - { servo: R_SHOULDER_PITCH, position: 3.0000, gain: 1.0 }
-      - { servo: L_SHOULDER_PITCH, position: -0.5000, gain: 1.0 }
-      - { servo: R_HIP_YAW, position: -0.1740, gain: 1.0 }
-      - { servo: L_HIP_YAW, position: -0.0228, gain: 1.0 }
-      - { servo: R_HIP_ROLL, position: -0.6836, gain: 1.0 }
-      - { servo: L_HIP_ROLL, position: -0.1070, gain: 1.0 }
-      - { servo: R_HIP_PITCH, position: -1.6425, gain: 1.0 }
-      - { servo: L_HIP_PITCH, position: -1.1222, gain: 1.0 }
-      - { servo: R_KNEE, position: 0.9634, gain: 1.0 }
-      - { servo: L_KNEE, position: 1.6741, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: 0.4076, gain: 1.0 }
-      - { servo: L_ANKLE_PITCH, position: -0.7626, gain: 1.0 }
-      - { servo: R_ANKLE_ROLL, position: 0.7000, gain: 1.0 }
-      - { servo: L_ANKLE_ROLL, position: 0.1094, gain: 1.0 }
-  - duration: 0.4
+      - { servo: R_HIP_YAW, position: -0.2318, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: -0.0142, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.6427, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: -0.0462, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.7922, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: -1.2676, gain: 1.0 }
+      - { servo: R_KNEE, position: 1.3145, gain: 1.0 }
+      - { servo: L_KNEE, position: 1.7642, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: 0.1026, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -0.7947, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.6776, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: 0.0484, gain: 1.0 }
+  - duration: 0.8
     targets:
-      - { servo: R_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
-      - { servo: L_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
-      - { servo: R_HIP_YAW, position: -0.1444, gain: 1.0 }
-      - { servo: L_HIP_YAW, position: -0.0228, gain: 1.0 }
-      - { servo: R_HIP_ROLL, position: -0.5953, gain: 1.0 }
-      - { servo: L_HIP_ROLL, position: -0.1070, gain: 1.0 }
-      - { servo: R_HIP_PITCH, position: -1.0989, gain: 1.0 }
-      - { servo: L_HIP_PITCH, position: -1.1222, gain: 1.0 }
-      - { servo: R_KNEE, position: 1.5286, gain: 1.0 }
-      - { servo: L_KNEE, position: 1.6741, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: -0.6835, gain: 1.0 }
-      - { servo: L_ANKLE_PITCH, position: -0.7626, gain: 1.0 }
-      - { servo: R_ANKLE_ROLL, position: 0.6105, gain: 1.0 }
-      - { servo: L_ANKLE_ROLL, position: 0.1094, gain: 1.0 }
-  - duration: 0.4
+      - { servo: R_HIP_YAW, position: -0.1984, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: -0.0142, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.5710, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: -0.0462, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.2733, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: -1.2676, gain: 1.0 }
+      - { servo: R_KNEE, position: 1.6486, gain: 1.0 }
+      - { servo: L_KNEE, position: 1.7642, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -0.7314, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -0.7947, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.6009, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: 0.0484, gain: 1.0 }
+  - duration: 0.6
     targets:
-      - { servo: R_HIP_YAW, position: -0.1265, gain: 1.0 }
-      - { servo: L_HIP_YAW, position: -0.0228, gain: 1.0 }
-      - { servo: R_HIP_ROLL, position: -0.5358, gain: 1.0 }
-      - { servo: L_HIP_ROLL, position: -0.1070, gain: 1.0 }
-      - { servo: R_HIP_PITCH, position: -0.9434, gain: 1.0 }
-      - { servo: L_HIP_PITCH, position: -1.1222, gain: 1.0 }
-      - { servo: R_KNEE, position: 1.2175, gain: 1.0 }
-      - { servo: L_KNEE, position: 1.6741, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: -0.5183, gain: 1.0 }
-      - { servo: L_ANKLE_PITCH, position: -0.7626, gain: 1.0 }
-      - { servo: R_ANKLE_ROLL, position: 0.5491, gain: 1.0 }
-      - { servo: L_ANKLE_ROLL, position: 0.1094, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: -0.1733, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: -0.0142, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.5121, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: -0.0462, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.1268, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: -1.2676, gain: 1.0 }
+      - { servo: R_KNEE, position: 1.3649, gain: 1.0 }
+      - { servo: L_KNEE, position: 1.7642, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -0.5814, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -0.7947, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.5382, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: 0.0484, gain: 1.0 }
   - duration: 1.0
     targets:
       - { servo: R_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
@@ -94,17 +91,17 @@ frames:
       - { servo: L_SHOULDER_ROLL, position: 0.2000, gain: 1.0 }
       - { servo: R_ELBOW, position: -0.7000, gain: 1.0 }
       - { servo: L_ELBOW, position: -0.7000, gain: 1.0 }
-      - { servo: R_HIP_YAW, position: -0.0477, gain: 1.0 }
-      - { servo: L_HIP_YAW, position: 0.0477, gain: 1.0 }
-      - { servo: R_HIP_ROLL, position: -0.2205, gain: 1.0 }
-      - { servo: L_HIP_ROLL, position: 0.2205, gain: 1.0 }
-      - { servo: R_HIP_PITCH, position: -0.9541, gain: 1.0 }
-      - { servo: L_HIP_PITCH, position: -0.9541, gain: 1.0 }
-      - { servo: R_KNEE, position: 1.3639, gain: 1.0 }
-      - { servo: L_KNEE, position: 1.3639, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: -0.6245, gain: 1.0 }
-      - { servo: L_ANKLE_PITCH, position: -0.6245, gain: 1.0 }
-      - { servo: R_ANKLE_ROLL, position: 0.2255, gain: 1.0 }
-      - { servo: L_ANKLE_ROLL, position: -0.2255, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: -0.0690, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: 0.0690, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.2211, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: 0.2211, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.0406, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: -1.0406, gain: 1.0 }
+      - { servo: R_KNEE, position: 1.2645, gain: 1.0 }
+      - { servo: L_KNEE, position: 1.2645, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -0.5293, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -0.5293, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.2315, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: -0.2315, gain: 1.0 }
       - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
       - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
