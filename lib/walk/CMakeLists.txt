@@ -20,3 +20,7 @@ kestrel_add_test(walk_scenarios SOURCES tests/WalkScenario_test.cpp
                  DEPS kestrel::walk_ik kestrel::walk_config kestrel::config kestrel::kinematics kestrel::nugus kestrel::sim kestrel::filter)
 kestrel_add_test(walk_scenarios_slow SOURCES tests/WalkScenario_slow_test.cpp
                  DEPS kestrel::walk_ik kestrel::walk_config kestrel::config kestrel::kinematics kestrel::nugus kestrel::sim kestrel::filter LABELS slow TIMEOUT 900)
+# ./b bench motion: walk + IK per tick, real-time factor of a walking robot, fastest walks
+kestrel_add_bench(motion SOURCES bench/motion_bench.cpp
+                  DEPS kestrel::walk_ik kestrel::walk_config kestrel::config kestrel::kinematics kestrel::nugus kestrel::sim)
+target_include_directories(bench_motion PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
