@@ -1,3 +1,7 @@
 # SPDX-License-Identifier: MIT
-# A small demo of the runtime: reactions, timers, configuration and logging. `./b run demo` (exits by itself).
-kestrel_add_role(demo SOURCES main.cpp DEPS kestrel::framework kestrel::framework_config)
+# The robot demo: a simulated NUgus stands, walks to a ball 3 m away, turns to face the goal, kicks, and prints what
+# happened. `./b run demo` (`./b run demo -- --video out.mp4` records the overview camera through ffmpeg).
+kestrel_add_role(demo SOURCES main.cpp
+    DEPS kestrel::framework kestrel::framework_config kestrel::module_platform_Simulator
+         kestrel::module_input_SensorFilter kestrel::walk_ik kestrel::walk_config kestrel::script_config
+         kestrel::kinematics kestrel::nugus kestrel::sim_render kestrel::config)
