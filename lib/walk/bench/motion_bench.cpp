@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include "SimWalker.hpp"
+#include "kestrel/math/Rotation.hpp"
 
 namespace {
 
@@ -84,11 +85,21 @@ namespace {
             command[axis]           = v;
             robot.run(1.0, Eigen::Vector3d::Zero());
             const Eigen::Vector3d start = robot.world().Hft(0).translation();
-            const bool up               = robot.run(seconds, command);
-            const Eigen::Vector3d moved = robot.world().Hft(0).translation() - start;
-            std::cout << "  " << what << " " << v << ": " << (up ? "up" : "FELL") << " after " << seconds
-                      << " s, moved " << moved.head<2>().norm() << " m (" << moved.head<2>().norm() / seconds
-                      << " m/s)\n";
+            // follow the heading so turns report their true rate (the step yaw limit caps it)
+            double yaw    = kestrel::math::yaw_of(robot.world().Hft(0).linear());
+            double turned = 0.0;
+            bool up       = true;
+            double t      = 0.0;
+            for (; t < seconds && up; t += test::SimWalker::CONTROL_DT) {
+                robot.tick(command);
+                const double now = kestrel::math::yaw_of(robot.world().Hft(0).linear());
+                turned += kestrel::math::wrap_angle(now - yaw);
+                yaw = now;
+                up  = !robot.fallen();
+            }
+            const double moved = (robot.world().Hft(0).translation() - start).head<2>().norm();
+            std::cout << "  " << what << " " << v << ": " << (up ? "up for " : "FELL at ") << t << " s, moved " << moved
+                      << " m (" << moved / t << " m/s), turned " << turned << " rad (" << turned / t << " rad/s)\n";
             if (!up) {
                 break;
             }
