@@ -172,6 +172,9 @@ namespace kestrel::director {
         std::uint64_t changes          = 0;
         int depth                      = 0;
         bool depth_reported            = false;
+        // packs being solved (innermost last) and packs to solve again when their solve ends
+        std::vector<Group*> solving;
+        std::vector<Group*> dirty;
         // the task on whose behalf the current evaluation may push (ladders evaluate with other authorities)
         const Task* push_origin = nullptr;
 
@@ -531,10 +534,45 @@ namespace kestrel::director {
 
         // solve the current pack of a group again (the group's provider is not re-run)
         void solve_pack(Group* g) {
+            // a pack re-solved from inside its own solve (a pack competing with itself through Needs or
+            // descendants) is re-solved after it instead, a bounded number of times, so nothing recurses forever
+            if (contains(solving, g)) {
+                add_unique(dirty, g);
+                return;
+            }
+            solving.push_back(g);
+            solve_pack_once(g);
+            for (int pass = 1; contains(dirty, g); ++pass) {
+                dirty.erase(std::remove(dirty.begin(), dirty.end(), g), dirty.end());
+                if (pass > config.max_resolves) {
+                    host.log(LogLevel::WARN,
+                             "director: the pack of " + name_of(g->type) +
+                                 " keeps changing while it is solved (its tasks compete with each " +
+                                 "other's subtasks); left as it is after " + std::to_string(config.max_resolves) +
+                                 " passes");
+                    break;
+                }
+                solve_pack_once(g);
+            }
+            solving.erase(std::find(solving.begin(), solving.end(), g));
+        }
+
+        // whether x is held by a descendant of another task of the same pack
+        bool held_inside(const Group* x, const std::vector<TaskPtr>& pack, const TaskPtr& t) const {
+            if (!x->active_task || x->active_task == t) {
+                return false;
+            }
+            return std::any_of(pack.begin(), pack.end(), [&](const TaskPtr& sib) {
+                return sib != t && !sib->dead && is_ancestor(sib.get(), x->active_task.get());
+            });
+        }
+
+        void solve_pack_once(Group* g) {
             DepthGuard guard(*this);
             if (!guard.ok) {
                 return;
             }
+
             if (!g->is_root && !g->active_task) {
                 return;
             }
@@ -551,6 +589,7 @@ namespace kestrel::director {
             // the non-optional part runs as a unit: all or nothing
             std::vector<Group*> used;
             std::vector<std::pair<TaskPtr, Solution>> prefix;
+            std::vector<std::pair<TaskPtr, Solution>> internal;
             Level level = RUNNABLE;
             for (auto& t : pack) {
                 if (t->optional) {
@@ -560,11 +599,20 @@ namespace kestrel::director {
                 push_origin = t.get();
                 Solution s  = evaluate_group(group_of(t->type), *t, visited, used);
                 push_origin = nullptr;
+                // a task blocked by a group that a sibling's own descendant holds waits without failing the pack:
+                // the pack already holds that group (otherwise the pack would stop and restart itself forever)
+                if (s.level == BLOCKED && std::any_of(s.watch.begin(), s.watch.end(), [&](const Group* w) {
+                        return held_inside(w, pack, t);
+                    })) {
+                    internal.emplace_back(t, std::move(s));
+                    continue;
+                }
                 add_all(used, s.used);
                 level = std::max(level, s.level);
                 prefix.emplace_back(t, std::move(s));
             }
             execute(prefix, level);
+            execute(internal, BLOCKED);
 
             // optional tasks run one by one, never better than the non-optional part did
             for (auto& t : pack) {
@@ -694,6 +742,11 @@ namespace kestrel::director {
             x->zombie      = true;
             reevaluate_group(x);
             if (x->active_task) {
+                x->zombie = false;
+                return;
+            }
+            // a nested hand-over and removal may already have stopped the group
+            if (x->active_provider == nullptr) {
                 x->zombie = false;
                 return;
             }

@@ -2,6 +2,8 @@
 // Test harness for the solver: a one-thread "plant" with a FIFO run queue, a fake clock and an event log.
 #pragma once
 
+#include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <functional>
 #include <map>
@@ -138,7 +140,21 @@ namespace kestrel::director::test {
             int guard = 0;
             flush_inline();
             while (!queue.empty()) {
-                ASSERT_LT(++guard, 100000) << "run queue never became idle";
+                if (std::getenv("KESTREL_DEBUG_RUNS") != nullptr && guard > max_runs - 40) {
+                    const auto& rq = queue.front().request;
+                    std::fprintf(stderr,
+                                 "run provider %u reason %s task %llu\n",
+                                 rq.provider,
+                                 std::string(to_string(rq.reason)).c_str(),
+                                 static_cast<unsigned long long>(rq.task));
+                }
+                if (++guard >= max_runs) {
+                    // a behaviour graph that never settles: fail, or (property tests) count it and cut it off
+                    ++livelocks;
+                    ASSERT_TRUE(tolerate_livelock) << "run queue never became idle";
+                    queue.clear();
+                    break;
+                }
                 Pending r = queue.front();
                 queue.pop_front();
                 execute(r.request, std::move(r.uses), false);
@@ -191,6 +207,9 @@ namespace kestrel::director::test {
         std::chrono::nanoseconds now{0};
         bool check_invariants  = true;
         bool capture_uses_info = true;
+        int max_runs           = 100000;
+        bool tolerate_livelock = false;
+        int livelocks          = 0;
         TypeId n_types         = 0;
         std::vector<std::pair<ProviderId, Pack>> inline_packs;
 

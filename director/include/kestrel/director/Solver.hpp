@@ -122,6 +122,8 @@ namespace kestrel::director {
         int push_warning_runs = 50;
         /// Nested re-evaluations deeper than this are reported as an error and cut off instead of recursing forever.
         int max_depth = 512;
+        /// A pack that keeps changing while it is solved is solved again at most this many times, then reported.
+        int max_resolves = 8;
     };
 
     /// The Director's behaviour solver: providers, provider groups, tasks, priorities, Needs, When/Causing pushing,
