@@ -118,6 +118,11 @@ namespace kestrel::director {
                 if (!ran && !r->enabled() && r->bound()) {
                     // the reaction handle was disabled behind the Director's back: skip it from now on
                     solver.set_enabled(a.request.provider, false);
+                } else if (!ran && r->bound()) {
+                    log(LogLevel::WARN,
+                        "director: a " + std::string(to_string(a.request.reason)) + " run of '" + r->label() + "' in " +
+                            r->reactor_name() + " was dropped: another of its words has no data yet (e.g. Trigger<T> " +
+                            "of a T never emitted; wrap it in Optional<>)");
                 }
             }
             dispatching = false;

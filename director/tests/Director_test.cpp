@@ -1,34 +1,794 @@
 // SPDX-License-Identifier: MIT
+// The behaviour catalogue again, through real reactors on a stepped one-thread plant: the words bind through the
+// runtime's extension hooks and the event order must be the one the solver-level tests assert.
 #include "kestrel/director/Director.hpp"
+
+#include <functional>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
 #include "kestrel/director/Behaviour.hpp"
+#include "kestrel/framework/LogLevel.hpp"
 
 namespace kestrel::director {
     namespace {
+
+        using namespace std::chrono_literals;
+        using Events = std::vector<std::string>;
+
+        std::string diff(const Events& expected, const Events& actual) {
+            std::ostringstream os;
+            os << "\n  #  expected | actual\n";
+            for (std::size_t i = 0; i < std::max(expected.size(), actual.size()); ++i) {
+                const std::string e = i < expected.size() ? expected[i] : "<none>";
+                const std::string a = i < actual.size() ? actual[i] : "<none>";
+                os << (e == a ? "   " : " ! ") << i << " " << e << " | " << a << "\n";
+            }
+            return os.str();
+        }
+
+        /// Records log messages (to assert bad-use errors).
+        class LogRecorder : public Reactor {
+        public:
+            LogRecorder(Environment env, Events& logs) : Reactor(std::move(env)) {
+                on<Trigger<LogMessage>>().then([&logs](const LogMessage& m) { logs.push_back(m.text); });
+            }
+        };
+
+        /// A stepped plant with a Director, the reactor under test and an event list.
+        class Plant {
+        public:
+            Plant() {
+                plant.install<LogRecorder>(logs);
+                plant.install<Director>();
+            }
+            template <typename R>
+            R& install() {
+                return plant.install<R>(events);
+            }
+            void start() { plant.start(); }
+            void step(const std::string& event, const std::function<void()>& action) {
+                events.push_back(event);
+                action();
+                plant.run_until_idle();
+                for (const auto& bad : plant.extension<DirectorService>().check_invariants()) {
+                    ADD_FAILURE() << "invariant after '" << event << "': " << bad;
+                }
+            }
+            template <typename T>
+            void root(T value, int priority = 0, bool optional = false) {
+                Task::emit(plant, std::make_unique<T>(std::move(value)), priority, optional);
+            }
+            template <typename T>
+            void remove() {
+                Task::emit(plant, std::unique_ptr<T>(nullptr));
+            }
+            template <typename T>
+            void emit(T value) {
+                plant.emit(std::make_unique<T>(std::move(value)));
+            }
+            void expect(const Events& expected) const { EXPECT_EQ(expected, events) << diff(expected, events); }
+            bool logged(const std::string& part) const {
+                return std::any_of(
+                    logs.begin(), logs.end(), [&](const std::string& m) { return m.find(part) != m.npos; });
+            }
+
+            Events events;
+            Events logs;
+            PowerPlant plant{PowerPlant::stepped()};
+        };
+
+        struct Condition {
+            enum Value { BLOCK, ALLOW, ALLOW_B } value;
+            operator int() const {  // NOLINT(google-explicit-constructor): state messages convert to int
+                return value;
+            }
+        };
+
+        std::string reason(RunReason r) {
+            return std::string(to_string(r));
+        }
+
+        // ---- simple_task
+        // ------------------------------------------------------------------------------------------------
 
         struct SimpleTask {
             std::string msg;
         };
 
-        class Simple : public BehaviourReactor {
+        class SimpleReactor : public BehaviourReactor {
         public:
-            Simple(Environment env, std::vector<std::string>& events) : BehaviourReactor(std::move(env)) {
+            SimpleReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
                 on<Provide<SimpleTask>>().then(
                     [&events](const SimpleTask& t) { events.push_back("task executed: " + t.msg); });
             }
         };
 
         TEST(DirectorAdapter, simple_task) {
-            std::vector<std::string> events;
-            PowerPlant plant(PowerPlant::stepped());
-            plant.install<Director>();
-            plant.install<Simple>(events);
-            plant.start();
-            Task::emit(plant, std::make_unique<SimpleTask>(SimpleTask{"hello"}));
-            plant.run_until_idle();
-            EXPECT_EQ(events, (std::vector<std::string>{"task executed: hello"}));
+            Plant p;
+            p.install<SimpleReactor>();
+            p.start();
+            p.step("emitting task", [&] { p.root(SimpleTask{"hello"}); });
+            p.expect({"emitting task", "task executed: hello"});
+        }
+
+        // ---- start_stop / run_reason
+        // ------------------------------------------------------------------------------------
+
+        struct Parent {};
+        struct Sub {};
+        struct Ping {};
+
+        class RunReasonReactor : public BehaviourReactor {
+        public:
+            RunReasonReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<Parent>, Trigger<Ping>>().then([this, &events](const Parent&, RunReason r) {
+                    events.push_back("simple task ran because: " + reason(r));
+                    if (r == RunReason::NEW_TASK) {
+                        events.push_back("emitting subtask");
+                        emit<Task>(std::make_unique<Sub>());
+                    }
+                    if (r == RunReason::OTHER_TRIGGER) {
+                        events.push_back("emitting simple task done");
+                        emit<Task>(std::make_unique<Done>());
+                    }
+                });
+                on<Start<Parent>>().then([&events](const Parent&, RunReason r) {
+                    events.push_back("simple task started because: " + reason(r));
+                });
+                on<Stop<Parent>>().then([&events](const Parent&, RunReason r) {
+                    events.push_back("simple task stopped because: " + reason(r));
+                });
+                on<Provide<Sub>, Trigger<Ping>>().then([this, &events](const Sub&, RunReason r) {
+                    events.push_back("subtask ran because: " + reason(r));
+                    events.push_back("emitting subtask done");
+                    emit<Task>(std::make_unique<Done>());
+                });
+                on<Start<Sub>>().then(
+                    [&events](const Sub&, RunReason r) { events.push_back("subtask started because: " + reason(r)); });
+                on<Stop<Sub>>().then(
+                    [&events](const Sub&, RunReason r) { events.push_back("subtask stopped because: " + reason(r)); });
+            }
+        };
+
+        TEST(DirectorAdapter, run_reason) {
+            Plant p;
+            p.install<RunReasonReactor>();
+            p.start();
+            // its Trigger<Ping> needs a Ping before the provider can run at all (as NUClear's Trigger does)
+            p.emit(Ping{});
+            p.step("emitting simple task", [&] { p.root(Parent{}); });
+            // the Ping reaches both providers' triggers; only the active one (Parent) runs
+            p.step("emitting trigger test", [&] { p.emit(Ping{}); });
+            p.expect({
+                "emitting simple task",
+                "simple task started because: STARTED",
+                "simple task ran because: NEW_TASK",
+                "emitting subtask",
+                "subtask started because: STARTED",
+                "subtask ran because: NEW_TASK",
+                "emitting subtask done",
+                "simple task ran because: SUBTASK_DONE",
+                "subtask stopped because: STOPPED",
+                "emitting trigger test",
+                "simple task ran because: OTHER_TRIGGER",
+                "emitting simple task done",
+                "simple task stopped because: STOPPED",
+            });
+        }
+
+        // ---- priority_steal
+        // ---------------------------------------------------------------------------------------------
+
+        template <int I>
+        struct Unique {
+            std::string msg;
+        };
+
+        class PriorityStealReactor : public BehaviourReactor {
+        public:
+            PriorityStealReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<SimpleTask>>().then([&events](const SimpleTask& t) { events.push_back(t.msg); });
+                add<1>(events);
+                add<2>(events);
+                add<3>(events);
+                add<4>(events);
+            }
+
+        private:
+            template <int I>
+            void add(Events& events) {
+                on<Provide<Unique<I>>>().then([this, &events](const Unique<I>& t) {
+                    events.push_back("trying: " + t.msg);
+                    emit<Task>(std::make_unique<SimpleTask>(SimpleTask{t.msg}));
+                });
+            }
+        };
+
+        TEST(DirectorAdapter, priority_steal) {
+            Plant p;
+            p.install<PriorityStealReactor>();
+            p.start();
+            p.step("Starting low priority provider", [&] { p.root(Unique<1>{"low"}, 1); });
+            p.step("Starting high priority provider", [&] { p.root(Unique<2>{"high"}, 100); });
+            p.step("Starting middling priority provider", [&] { p.root(Unique<3>{"middling"}, 50); });
+            p.step("Starting very high priority provider", [&] { p.root(Unique<4>{"very high"}, 200); });
+            p.expect({"Starting low priority provider",
+                      "trying: low",
+                      "low",
+                      "Starting high priority provider",
+                      "trying: high",
+                      "high",
+                      "Starting middling priority provider",
+                      "trying: middling",
+                      "Starting very high priority provider",
+                      "trying: very high",
+                      "very high"});
+        }
+
+        // ---- optionals_are_optional
+        // -------------------------------------------------------------------------------------
+
+        template <int I>
+        struct Simple {
+            std::string msg;
+        };
+        struct Complex {
+            std::string msg;
+        };
+        struct Blocker {
+            std::string msg;
+        };
+
+        class OptionalsReactor : public BehaviourReactor {
+        public:
+            OptionalsReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<Simple<0>>>().then(
+                    [&events](const Simple<0>& t) { events.push_back("task 0 from " + t.msg); });
+                on<Provide<Simple<1>>>().then(
+                    [&events](const Simple<1>& t) { events.push_back("task 1 from " + t.msg); });
+                on<Provide<Complex>>().then([this, &events](const Complex& t) {
+                    events.push_back("emitting tasks from complex " + t.msg);
+                    emit<Task>(std::make_unique<Simple<0>>(Simple<0>{"complex " + t.msg}), 1, true);
+                    emit<Task>(std::make_unique<Simple<1>>(Simple<1>{"complex " + t.msg}), 1, false);
+                });
+                on<Provide<Blocker>>().then([this, &events](const Blocker& t) {
+                    events.push_back("emitting " + t.msg + " blocker simple task");
+                    emit<Task>(std::make_unique<Simple<0>>(Simple<0>{"blocker " + t.msg}));
+                });
+            }
+        };
+
+        TEST(DirectorAdapter, optionals_are_optional) {
+            Plant p;
+            p.install<OptionalsReactor>();
+            p.start();
+            p.step("emitting initial complex task", [&] { p.root(Complex{"initial task"}, 10); });
+            p.step("emitting required blocker task", [&] { p.root(Blocker{"required"}, 50); });
+            p.step("emitting updated complex task", [&] { p.root(Complex{"updated task"}, 10); });
+            p.step("emitting high priority complex task", [&] { p.root(Complex{"high priority"}, 100); });
+            p.step("emitting optional blocker task", [&] { p.root(Blocker{"optional"}, 50, true); });
+            p.expect({
+                "emitting initial complex task",
+                "emitting tasks from complex initial task",
+                "task 1 from complex initial task",
+                "task 0 from complex initial task",
+                "emitting required blocker task",
+                "emitting required blocker simple task",
+                "task 0 from blocker required",
+                "emitting updated complex task",
+                "emitting tasks from complex updated task",
+                "task 1 from complex updated task",
+                "emitting high priority complex task",
+                "emitting tasks from complex high priority",
+                "task 1 from complex high priority",
+                "emitting optional blocker task",
+                "task 0 from complex high priority",
+                "emitting optional blocker simple task",
+            });
+        }
+
+        // ---- needs_priority_loss
+        // ----------------------------------------------------------------------------------------
+
+        template <int I>
+        struct ComplexN {};
+
+        class NeedsLossReactor : public BehaviourReactor {
+        public:
+            NeedsLossReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<ComplexN<1>>, Needs<Simple<1>>, Needs<Simple<2>>>().then([this, &events] {
+                    events.push_back("emitting complex task 1");
+                    emit<Task>(std::make_unique<Simple<1>>(Simple<1>{"complex 1"}));
+                    emit<Task>(std::make_unique<Simple<2>>(Simple<2>{"complex 1"}));
+                });
+                on<Provide<ComplexN<2>>, Needs<Simple<1>>>().then([this, &events] {
+                    events.push_back("emitting complex task 2");
+                    emit<Task>(std::make_unique<Simple<1>>(Simple<1>{"complex 2"}));
+                });
+                on<Provide<Simple<1>>>().then([&events](const Simple<1>& t) { events.push_back("p1: " + t.msg); });
+                on<Provide<Simple<2>>>().then([&events](const Simple<2>& t) { events.push_back("p2: " + t.msg); });
+                on<Start<Simple<1>>>().then([&events](const Simple<1>& t) { events.push_back("start 1: " + t.msg); });
+                on<Start<Simple<2>>>().then([&events](const Simple<2>& t) { events.push_back("start 2: " + t.msg); });
+                on<Stop<Simple<1>>>().then([&events](const Simple<1>& t) { events.push_back("stop 1: " + t.msg); });
+                on<Stop<Simple<2>>>().then([&events](const Simple<2>& t) { events.push_back("stop 2: " + t.msg); });
+                on<Start<ComplexN<1>>>().then([&events] { events.push_back("start complex 1"); });
+                on<Start<ComplexN<2>>>().then([&events] { events.push_back("start complex 2"); });
+                on<Stop<ComplexN<1>>>().then([&events] { events.push_back("stop complex 1"); });
+                on<Stop<ComplexN<2>>>().then([&events] { events.push_back("stop complex 2"); });
+            }
+        };
+
+        TEST(DirectorAdapter, needs_priority_loss) {
+            Plant p;
+            p.install<NeedsLossReactor>();
+            p.start();
+            p.step("requesting complex task 1", [&] { p.root(ComplexN<1>{}, 50); });
+            p.step("requesting complex task 2", [&] { p.root(ComplexN<2>{}, 100); });
+            p.expect({"requesting complex task 1",
+                      "start complex 1",
+                      "emitting complex task 1",
+                      "start 1: complex 1",
+                      "start 2: complex 1",
+                      "p1: complex 1",
+                      "p2: complex 1",
+                      "requesting complex task 2",
+                      "start complex 2",
+                      "emitting complex task 2",
+                      "stop complex 1",
+                      "stop 2: complex 1",
+                      "p1: complex 2"});
+        }
+
+        // ---- when_blocking
+        // ----------------------------------------------------------------------------------------------
+
+        class WhenBlockingReactor : public BehaviourReactor {
+        public:
+            WhenBlockingReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<SimpleTask>, When<Condition, std::equal_to, Condition::ALLOW>>().then(
+                    [&events] { events.push_back("task executed"); });
+                on<Start<SimpleTask>>().then([&events] { events.push_back("task started"); });
+                on<Stop<SimpleTask>>().then([&events] { events.push_back("task stopped"); });
+            }
+        };
+
+        TEST(DirectorAdapter, when_blocking) {
+            Plant p;
+            p.install<WhenBlockingReactor>();
+            p.start();
+            p.step("emitting task #1", [&] { p.root(SimpleTask{}); });
+            p.step("emitting blocked condition #1", [&] { p.emit(Condition{Condition::BLOCK}); });
+            p.step("emitting task #2", [&] { p.root(SimpleTask{}); });
+            p.step("emitting allowed condition", [&] { p.emit(Condition{Condition::ALLOW}); });
+            p.step("emitting task #3", [&] { p.root(SimpleTask{}); });
+            p.step("emitting blocked condition #2", [&] { p.emit(Condition{Condition::BLOCK}); });
+            p.expect({"emitting task #1",
+                      "emitting blocked condition #1",
+                      "emitting task #2",
+                      "emitting allowed condition",
+                      "task started",
+                      "task executed",
+                      "emitting task #3",
+                      "task executed",
+                      "emitting blocked condition #2",
+                      "task stopped"});
+        }
+
+        // ---- when_causing / push_transfer / push_release / push_displace -------------------------------------------
+
+        struct Helper {};
+        struct TaskA {};
+        struct TaskB {};
+
+        class CausingReactor : public BehaviourReactor {
+        public:
+            CausingReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<SimpleTask>, When<Condition, std::equal_to, Condition::ALLOW>>().then(
+                    [&events] { events.push_back("task executed"); });
+                on<Stop<SimpleTask>>().then([&events] { events.push_back("task stopped"); });
+                on<Provide<TaskB>, When<Condition, std::equal_to, Condition::ALLOW_B>>().then(
+                    [&events] { events.push_back("task b executed"); });
+                on<Provide<Helper>>().then([&events] { events.push_back("helper waiting"); });
+                on<Provide<Helper>, Causing<Condition, Condition::ALLOW>>().then(
+                    [this, &events](const Helper&, RunReason r) {
+                        events.push_back("helper causing allow " + reason(r));
+                        emit(std::make_unique<Condition>(Condition{Condition::ALLOW}));
+                    });
+                on<Provide<Helper>, Causing<Condition, Condition::ALLOW_B>>().then([this, &events] {
+                    events.push_back("helper causing allow b");
+                    emit(std::make_unique<Condition>(Condition{Condition::ALLOW_B}));
+                });
+                on<Stop<Helper>>().then([&events] { events.push_back("helper stopped"); });
+            }
+        };
+
+        TEST(DirectorAdapter, when_causing) {
+            Plant p;
+            p.install<CausingReactor>();
+            p.start();
+            p.step("emitting helper task", [&] { p.root(Helper{}, 10); });
+            p.step("emitting blocked condition", [&] { p.emit(Condition{Condition::BLOCK}); });
+            p.step("emitting task at low priority", [&] { p.root(SimpleTask{}, 1); });
+            p.step("emitting task at high priority", [&] { p.root(SimpleTask{}, 100); });
+            p.step("removing task", [&] { p.remove<SimpleTask>(); });
+            p.expect({"emitting helper task",
+                      "helper waiting",
+                      "emitting blocked condition",
+                      "emitting task at low priority",
+                      "emitting task at high priority",
+                      "helper causing allow PUSHED",
+                      "task executed",
+                      "removing task",
+                      "task stopped",
+                      "helper waiting"});
+        }
+
+        TEST(DirectorAdapter, push_transfer) {
+            Plant p;
+            p.install<CausingReactor>();
+            p.start();
+            p.step("emitting helper task", [&] { p.root(Helper{}, 10); });
+            p.step("emitting blocked condition", [&] { p.emit(Condition{Condition::BLOCK}); });
+            p.step("emitting task at high priority", [&] { p.root(SimpleTask{}, 100); });
+            p.step("re-emitting task at lower priority", [&] { p.root(SimpleTask{}, 90); });
+            p.step("removing task", [&] { p.remove<SimpleTask>(); });
+            p.expect({"emitting helper task",
+                      "helper waiting",
+                      "emitting blocked condition",
+                      "emitting task at high priority",
+                      "helper causing allow PUSHED",
+                      "task executed",
+                      "re-emitting task at lower priority",
+                      "task executed",
+                      "removing task",
+                      "task stopped",
+                      "helper waiting"});
+        }
+
+        TEST(DirectorAdapter, push_release) {
+            Plant p;
+            p.install<CausingReactor>();
+            p.start();
+            p.step("emitting helper task", [&] { p.root(Helper{}, 10); });
+            p.step("emitting blocked condition", [&] { p.emit(Condition{Condition::BLOCK}); });
+            p.step("emitting task", [&] { p.root(SimpleTask{}, 100); });
+            p.step("removing helper", [&] { p.remove<Helper>(); });
+            p.step("emitting blocked condition again", [&] { p.emit(Condition{Condition::BLOCK}); });
+            p.step("emitting helper task again", [&] { p.root(Helper{}, 10); });
+            p.expect({"emitting helper task",
+                      "helper waiting",
+                      "emitting blocked condition",
+                      "emitting task",
+                      "helper causing allow PUSHED",
+                      "task executed",
+                      "removing helper",
+                      "helper stopped",
+                      "emitting blocked condition again",
+                      "task stopped",
+                      "emitting helper task again",
+                      "helper waiting"});
+        }
+
+        TEST(DirectorAdapter, push_displace) {
+            Plant p;
+            p.install<CausingReactor>();
+            p.start();
+            p.step("emitting helper task", [&] { p.root(Helper{}, 10); });
+            p.step("emitting blocked condition", [&] { p.emit(Condition{Condition::BLOCK}); });
+            p.step("emitting task a", [&] { p.root(SimpleTask{}, 50); });
+            p.step("emitting task b", [&] { p.root(TaskB{}, 100); });
+            p.step("removing task b", [&] { p.remove<TaskB>(); });
+            p.step("removing task a", [&] { p.remove<SimpleTask>(); });
+            p.step("removing helper", [&] { p.remove<Helper>(); });
+            p.expect({"emitting helper task",
+                      "helper waiting",
+                      "emitting blocked condition",
+                      "emitting task a",
+                      "helper causing allow PUSHED",
+                      "task executed",
+                      "emitting task b",
+                      "helper causing allow b",
+                      "task stopped",
+                      "task b executed",
+                      "removing task b",
+                      "helper causing allow PUSHED",
+                      "task executed",
+                      "removing task a",
+                      "task stopped",
+                      "helper waiting",
+                      "removing helper",
+                      "helper stopped"});
+        }
+
+        // ---- when_causing_ladder
+        // ----------------------------------------------------------------------------------------
+
+        struct Level {
+            int value;
+            operator int() const {  // NOLINT(google-explicit-constructor)
+                return value;
+            }
+        };
+
+        class LadderReactor : public BehaviourReactor {
+        public:
+            LadderReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<SimpleTask>, When<Level, std::equal_to, 4>>().then(
+                    [&events] { events.push_back("task executed"); });
+                on<Provide<Helper>>().then([&events] { events.push_back("helper waiting"); });
+                rung<4>(events);
+                rung<3>(events);
+                rung<2>(events);
+                on<Provide<Helper>, Causing<Level, 1>>().then([this, &events] {
+                    events.push_back("helper causing level 1");
+                    emit(std::make_unique<Level>(Level{1}));
+                });
+            }
+
+        private:
+            template <int L>
+            void rung(Events& events) {
+                on<Provide<Helper>, Causing<Level, L>, When<Level, std::equal_to, L - 1>>().then([this, &events] {
+                    events.push_back("helper causing level " + std::to_string(L));
+                    emit(std::make_unique<Level>(Level{L}));
+                });
+            }
+        };
+
+        TEST(DirectorAdapter, when_causing_ladder) {
+            Plant p;
+            p.install<LadderReactor>();
+            p.start();
+            p.step("emitting helper task", [&] { p.root(Helper{}, 10); });
+            p.step("emitting task", [&] { p.root(SimpleTask{}, 50); });
+            p.step("removing task", [&] { p.remove<SimpleTask>(); });
+            p.expect({"emitting helper task",
+                      "helper waiting",
+                      "emitting task",
+                      "helper causing level 1",
+                      "helper causing level 2",
+                      "helper causing level 3",
+                      "helper causing level 4",
+                      "task executed",
+                      "removing task",
+                      "helper waiting"});
+        }
+
+        // ---- uses_state
+        // -------------------------------------------------------------------------------------------------
+
+        struct Primary {};
+        struct Secondary {};
+
+        class UsesReactor : public BehaviourReactor {
+        public:
+            UsesReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<Primary>, Uses<Sub>>().then(
+                    [this, &events](const Primary&, RunReason, const Uses<Sub>& sub) {
+                        events.push_back("primary task subtask run state: " + std::string(to_string(sub.run_state)));
+                        emit<Task>(std::make_unique<Sub>());
+                    });
+                on<Provide<Secondary>, Uses<Sub>>().then(
+                    [this, &events](const Secondary&, RunReason, const Uses<Sub>& sub) {
+                        events.push_back("secondary task subtask run state: " + std::string(to_string(sub.run_state)));
+                        emit<Task>(std::make_unique<Sub>());
+                    });
+                on<Provide<Sub>>().then([&events] { events.push_back("subtask executed"); });
+            }
+        };
+
+        TEST(DirectorAdapter, uses_state) {
+            Plant p;
+            p.install<UsesReactor>();
+            p.start();
+            p.step("emitting primary task", [&] { p.root(Primary{}, 1); });
+            p.step("emitting primary task again", [&] { p.root(Primary{}, 1); });
+            p.step("emitting secondary task", [&] { p.root(Secondary{}); });
+            p.step("emitting secondary task again", [&] { p.root(Secondary{}); });
+            p.step("removing primary task", [&] { p.remove<Primary>(); });
+            p.step("emitting secondary task again", [&] { p.root(Secondary{}); });
+            p.expect({"emitting primary task",
+                      "primary task subtask run state: NO_TASK",
+                      "subtask executed",
+                      "emitting primary task again",
+                      "primary task subtask run state: RUNNING",
+                      "subtask executed",
+                      "emitting secondary task",
+                      "secondary task subtask run state: NO_TASK",
+                      "emitting secondary task again",
+                      "secondary task subtask run state: QUEUED",
+                      "removing primary task",
+                      "subtask executed",
+                      "emitting secondary task again",
+                      "secondary task subtask run state: RUNNING",
+                      "subtask executed"});
+        }
+
+        // ---- continue_task / disabled_provider ----------------------------------------------------------------------
+
+        class ContinueReactor : public BehaviourReactor {
+        public:
+            ContinueReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<Parent>, Trigger<Ping>>().then([this, &events](const Parent&, RunReason r) {
+                    if (r == RunReason::OTHER_TRIGGER) {
+                        events.push_back("parent continues");
+                        emit<Task>(std::make_unique<Continue>());
+                    } else {
+                        events.push_back("parent emits child");
+                        emit<Task>(std::make_unique<Sub>());
+                    }
+                });
+                on<Provide<Sub>>().then([&events] { events.push_back("child executed"); });
+                on<Stop<Sub>>().then([&events] { events.push_back("child stopped"); });
+            }
+        };
+
+        TEST(DirectorAdapter, continue_task) {
+            Plant p;
+            p.install<ContinueReactor>();
+            p.start();
+            // its Trigger<Ping> needs a Ping before the provider can run at all (as NUClear's Trigger does)
+            p.emit(Ping{});
+            p.step("emitting parent", [&] { p.root(Parent{}); });
+            p.step("triggering parent", [&] { p.emit(Ping{}); });
+            p.step("removing parent", [&] { p.remove<Parent>(); });
+            p.expect({"emitting parent",
+                      "parent emits child",
+                      "child executed",
+                      "triggering parent",
+                      "parent continues",
+                      "removing parent",
+                      "child stopped"});
+        }
+
+        class DisabledReactor : public BehaviourReactor {
+        public:
+            DisabledReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                first = on<Provide<SimpleTask>>().then([&events] { events.push_back("first provider"); });
+                on<Provide<SimpleTask>>().then([&events] { events.push_back("second provider"); });
+            }
+            ReactionHandle first;
+        };
+
+        TEST(DirectorAdapter, disabled_provider) {
+            Plant p;
+            auto& r = p.install<DisabledReactor>();
+            p.start();
+            p.step("emitting task", [&] { p.root(SimpleTask{}); });
+            p.step("disabling first", [&] { set_enabled(r.first, false); });
+            p.step("enabling first", [&] { set_enabled(r.first, true); });
+            p.expect({"emitting task",
+                      "first provider",
+                      "disabling first",
+                      "second provider",
+                      "enabling first",
+                      "first provider"});
+        }
+
+        // ---- wait_task_cancel_trigger -------------------------------------------------------------------------------
+
+        class WaitReactor : public BehaviourReactor {
+        public:
+            WaitReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<SimpleTask>, Trigger<Ping>>().then([this, &events](const SimpleTask&, RunReason r) {
+                    if (r == RunReason::OTHER_TRIGGER) {
+                        events.push_back("task executed through trigger");
+                    } else if (r == RunReason::NEW_TASK) {
+                        events.push_back("new task executed, waiting");
+                        emit<Task>(std::make_unique<Wait>(Wait{powerplant.clock().now() + 100ms}));
+                    } else {
+                        events.push_back("task executed, done waiting (" + reason(r) + ")");
+                    }
+                });
+            }
+        };
+
+        TEST(DirectorAdapter, wait_task_cancel_trigger) {
+            Plant p;
+            p.install<WaitReactor>();
+            p.start();
+            // its Trigger<Ping> needs a Ping before the provider can run at all (as NUClear's Trigger does)
+            p.emit(Ping{});
+            p.step("emitting simple task", [&] { p.root(SimpleTask{}); });
+            p.step("emitting simple message", [&] { p.emit(Ping{}); });
+            p.step("advancing 100 ms", [&] { p.plant.advance_by(100ms); });
+            p.step("emitting simple task", [&] { p.root(SimpleTask{}); });
+            p.step("advancing 100 ms", [&] { p.plant.advance_by(100ms); });
+            p.expect({"emitting simple task",
+                      "new task executed, waiting",
+                      "emitting simple message",
+                      "task executed through trigger",
+                      "advancing 100 ms",
+                      "emitting simple task",
+                      "new task executed, waiting",
+                      "advancing 100 ms",
+                      "task executed, done waiting (WAIT)"});
+        }
+
+        // ---- bad use
+        // ----------------------------------------------------------------------------------------------------
+
+        struct Missing {};
+        struct Other {};
+
+        class BadUseReactor : public BehaviourReactor {
+        public:
+            BadUseReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Start<SimpleTask>>().then([this, &events] {
+                    events.push_back("start emits a task");
+                    emit<Task>(std::make_unique<Other>());
+                });
+                on<Provide<SimpleTask>>().then([this, &events] {
+                    events.push_back("task executed, emitting a task nobody provides");
+                    emit<Task>(std::make_unique<Missing>(), 0, true);
+                });
+                on<Provide<Other>>().then([&events] { events.push_back("other executed"); });
+                // bad use at bind: a Stop with a When
+                on<Stop<SimpleTask>, When<Condition, std::equal_to, Condition::ALLOW>>().then([] {});
+            }
+        };
+
+        TEST(DirectorAdapter, bad_use_trigger_without_data_is_reported) {
+            Plant p;
+            p.install<WaitReactor>();
+            p.start();
+            p.step("emitting simple task before any Ping", [&] { p.root(SimpleTask{}); });
+            p.expect({"emitting simple task before any Ping"});
+            EXPECT_TRUE(p.logged("was dropped: another of its words has no data yet"));
+        }
+
+        TEST(DirectorAdapter, bad_use_is_an_error_not_a_crash) {
+            Plant p;
+            p.plant.install<Director>();  // a second Director: inert, with an error
+            p.install<BadUseReactor>();
+            p.start();
+            p.step("emitting task", [&] { p.root(SimpleTask{}); });
+            p.step("emitting other", [&] { p.root(Other{}); });
+            p.expect({"emitting task",
+                      "start emits a task",
+                      "task executed, emitting a task nobody provides",
+                      "emitting other",
+                      "other executed"});
+            EXPECT_TRUE(p.logged("a second kestrel::director::Director was installed"));
+            EXPECT_TRUE(p.logged("may not use When, Causing or Needs; it will never run"));
+            EXPECT_TRUE(p.logged("Start/Stop providers may not emit tasks"));
+            EXPECT_TRUE(p.logged("no provider for task type"));
+        }
+
+        // ---- introspection ------------------------------------------------------------------------------------------
+
+        class StateRecorder : public Reactor {
+        public:
+            StateRecorder(Environment env, std::vector<DirectorState>& states) : Reactor(std::move(env)) {
+                on<Trigger<DirectorState>>().then([&states](const DirectorState& s) { states.push_back(s); });
+            }
+        };
+
+        TEST(DirectorAdapter, director_state_on_change) {
+            Plant p;
+            std::vector<DirectorState> states;
+            p.plant.install<StateRecorder>(states);
+            p.install<CausingReactor>();
+            p.start();
+            p.step("emitting helper task", [&] { p.root(Helper{}, 10); });
+            p.step("emitting blocked condition", [&] { p.emit(Condition{Condition::BLOCK}); });
+            const std::size_t before = states.size();
+            p.step("emitting task at high priority", [&] { p.root(SimpleTask{}, 100); });
+            ASSERT_GT(states.size(), before);
+            // some state after the push shows the pusher -> pushed edge
+            bool pushed = false;
+            for (std::size_t i = before; i < states.size(); ++i) {
+                for (const auto& g : states[i].groups) {
+                    pushed = pushed || (g.pushing_task != 0 && g.type.find("Helper") != std::string::npos);
+                }
+            }
+            EXPECT_TRUE(pushed) << to_string(states.back());
+            // nothing changes: nothing is emitted
+            const std::size_t settled = states.size();
+            p.step("emitting the same condition", [&] { p.emit(Condition{Condition::ALLOW}); });
+            EXPECT_EQ(states.size(), settled);
         }
 
     }  // namespace

@@ -2,8 +2,6 @@
 // Test harness for the solver: a one-thread "plant" with a FIFO run queue, a fake clock and an event log.
 #pragma once
 
-#include <cstdio>
-#include <cstdlib>
 #include <deque>
 #include <functional>
 #include <map>
@@ -140,14 +138,6 @@ namespace kestrel::director::test {
             int guard = 0;
             flush_inline();
             while (!queue.empty()) {
-                if (std::getenv("KESTREL_DEBUG_RUNS") != nullptr && guard > max_runs - 40) {
-                    const auto& rq = queue.front().request;
-                    std::fprintf(stderr,
-                                 "run provider %u reason %s task %llu\n",
-                                 rq.provider,
-                                 std::string(to_string(rq.reason)).c_str(),
-                                 static_cast<unsigned long long>(rq.task));
-                }
                 if (++guard >= max_runs) {
                     // a behaviour graph that never settles: fail, or (property tests) count it and cut it off
                     ++livelocks;
