@@ -10,3 +10,4 @@ kestrel_add_test(director_state SOURCES tests/DirectorState_test.cpp DEPS kestre
 kestrel_add_test(director_director SOURCES tests/Director_test.cpp DEPS kestrel::director)
 
 kestrel_add_bench(director SOURCES bench/director_bench.cpp DEPS kestrel::director_solver)
+kestrel_add_test(director_stress SOURCES tests/DirectorStress_test.cpp DEPS kestrel::director TIMEOUT 120)
