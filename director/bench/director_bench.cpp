@@ -16,7 +16,7 @@ namespace {
 
     using namespace kestrel::director;
 
-    constexpr int ROOTS  = 20;  // root types, one provider each, 6 subtasks per pack
+    constexpr int ROOTS  = 20;  // root types, one provider each, 7 subtasks per pack
     constexpr int MIDS   = 20;  // mid types, one provider each (10 with a Needs), 4 leaf subtasks per pack
     constexpr int LEAVES = 10;  // leaf types, one provider each
 
@@ -54,8 +54,8 @@ namespace {
             // roots share mid groups, so their requests compete and queue
             for (int i = 0; i < ROOTS; ++i) {
                 std::vector<TaskSpec> pack;
-                for (int k = 0; k < 6; ++k) {
-                    pack.push_back({mids[static_cast<std::size_t>((i * 3 + k) % MIDS)], payload, k, k >= 4, ""});
+                for (int k = 0; k < 7; ++k) {
+                    pack.push_back({mids[static_cast<std::size_t>((i * 3 + k) % MIDS)], payload, k, k >= 5, ""});
                 }
                 add(roots[static_cast<std::size_t>(i)], std::move(pack), {});
             }

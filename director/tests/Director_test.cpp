@@ -791,5 +791,419 @@ namespace kestrel::director {
             EXPECT_EQ(states.size(), settled);
         }
 
+        // ---- when_causing_multi
+        // -----------------------------------------------------------------------------------------
+
+        template <int I>
+        struct Cond {
+            enum Value { BLOCK, ALLOW } value;
+            operator int() const {  // NOLINT(google-explicit-constructor)
+                return value;
+            }
+        };
+        template <int I>
+        struct HelperN {};
+
+        class CausingMultiReactor : public BehaviourReactor {
+        public:
+            CausingMultiReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<SimpleTask>, Needs<Simple<1>>, Needs<Simple<2>>>().then([this, &events] {
+                    events.push_back("task executed");
+                    emit<Task>(std::make_unique<Simple<1>>());
+                    emit<Task>(std::make_unique<Simple<2>>());
+                });
+                on<Provide<Simple<1>>, When<Cond<1>, std::equal_to, Cond<1>::ALLOW>>().then(
+                    [&events] { events.push_back("subtask 1 executed"); });
+                on<Provide<Simple<2>>, When<Cond<2>, std::equal_to, Cond<2>::ALLOW>>().then(
+                    [&events] { events.push_back("subtask 2 executed"); });
+                helper<1>(events);
+                helper<2>(events);
+            }
+
+        private:
+            template <int I>
+            void helper(Events& events) {
+                const std::string i = std::to_string(I);
+                on<Provide<HelperN<I>>>().then([&events, i] { events.push_back("helper " + i + " waiting"); });
+                on<Provide<HelperN<I>>, Causing<Cond<I>, Cond<I>::ALLOW>>().then([this, &events, i] {
+                    events.push_back("helper " + i + " causing allow " + i);
+                    emit(std::make_unique<Cond<I>>(Cond<I>{Cond<I>::ALLOW}));
+                });
+            }
+        };
+
+        TEST(DirectorAdapter, when_causing_multi) {
+            Plant p;
+            p.install<CausingMultiReactor>();
+            p.start();
+            p.step("emitting helper tasks", [&] {
+                p.root(HelperN<1>{}, 10);
+                p.root(HelperN<2>{}, 10);
+            });
+            p.step("emitting blocked conditions", [&] {
+                p.emit(Cond<1>{Cond<1>::BLOCK});
+                p.emit(Cond<2>{Cond<2>::BLOCK});
+            });
+            p.step("emitting task at low priority", [&] { p.root(SimpleTask{}, 1); });
+            p.step("emitting task at high priority", [&] { p.root(SimpleTask{}, 100); });
+            p.step("removing task", [&] { p.remove<SimpleTask>(); });
+            p.expect({"emitting helper tasks",
+                      "helper 1 waiting",
+                      "helper 2 waiting",
+                      "emitting blocked conditions",
+                      "emitting task at low priority",
+                      "emitting task at high priority",
+                      "helper 1 causing allow 1",
+                      "helper 2 causing allow 2",
+                      "task executed",
+                      "subtask 1 executed",
+                      "subtask 2 executed",
+                      "removing task",
+                      "helper 1 waiting",
+                      "helper 2 waiting"});
+        }
+
+        // ---- needs_joining_priority
+        // -------------------------------------------------------------------------------------
+
+        struct VeryComplex {};
+
+        class NeedsJoiningReactor : public BehaviourReactor {
+        public:
+            NeedsJoiningReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<SimpleTask>>().then(
+                    [&events](const SimpleTask& t) { events.push_back("simple task - " + t.msg); });
+                on<Provide<ComplexN<1>>, Needs<SimpleTask>>().then([this, &events] {
+                    events.push_back("emitting tasks from complex task 1");
+                    emit<Task>(std::make_unique<SimpleTask>(SimpleTask{"complex task 1"}));
+                });
+                on<Provide<ComplexN<2>>, Needs<SimpleTask>>().then([this, &events] {
+                    events.push_back("emitting tasks from complex task 2");
+                    emit<Task>(std::make_unique<SimpleTask>(SimpleTask{"complex task 2"}));
+                });
+                on<Provide<VeryComplex>, Needs<ComplexN<2>>>().then([this, &events] {
+                    events.push_back("emitting tasks from very complex task");
+                    emit<Task>(std::make_unique<ComplexN<2>>());
+                });
+            }
+        };
+
+        TEST(DirectorAdapter, needs_joining_priority) {
+            Plant p;
+            p.install<NeedsJoiningReactor>();
+            p.start();
+            p.step("emitting complex task 1", [&] { p.root(ComplexN<1>{}, 50); });
+            p.step("emitting very complex task", [&] { p.root(VeryComplex{}, 40); });
+            p.step("lowering priority of complex task 1", [&] { p.root(ComplexN<1>{}, 30); });
+            p.expect({"emitting complex task 1",
+                      "emitting tasks from complex task 1",
+                      "simple task - complex task 1",
+                      "emitting very complex task",
+                      "lowering priority of complex task 1",
+                      "emitting tasks from very complex task",
+                      "emitting tasks from complex task 2",
+                      "simple task - complex task 2"});
+        }
+
+        // ---- done_ladder
+        // ------------------------------------------------------------------------------------------------
+
+        template <int L, int I>
+        struct Rung {};
+
+        class DoneLadderReactor : public BehaviourReactor {
+        public:
+            DoneLadderReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                level<1, 1, Rung<2, 1>, Rung<2, 2>>(events);
+                level<2, 1, Rung<3, 1>, Rung<3, 2>>(events);
+                level<2, 2, Rung<3, 3>, Rung<3, 4>>(events);
+                leaf<1>(events);
+                leaf<2>(events);
+                leaf<3>(events);
+                leaf<4>(events);
+            }
+
+        private:
+            template <int L, int I, typename A, typename B>
+            void level(Events& events) {
+                const std::string name = "Level<" + std::to_string(L) + "," + std::to_string(I) + ">";
+                on<Provide<Rung<L, I>>, Uses<A>, Uses<B>>().then(
+                    [this, &events, name](const Rung<L, I>&, RunReason r, const Uses<A>& a, const Uses<B>& b) {
+                        if (r == RunReason::SUBTASK_DONE) {
+                            events.push_back("testing " + name + " children: a:" + std::to_string(a.done) +
+                                             ", b:" + std::to_string(b.done));
+                            if (a.done && b.done) {
+                                events.push_back(name + " done");
+                                emit<Task>(std::make_unique<Done>());
+                            } else {
+                                emit<Task>(std::make_unique<Continue>());
+                            }
+                        } else {
+                            events.push_back("emitting children of " + name);
+                            emit<Task>(std::make_unique<A>());
+                            emit<Task>(std::make_unique<B>());
+                        }
+                    });
+            }
+            template <int I>
+            void leaf(Events& events) {
+                on<Provide<Rung<3, I>>>().then([this, &events] {
+                    events.push_back("Level<3," + std::to_string(I) + "> done");
+                    emit<Task>(std::make_unique<Done>());
+                });
+            }
+        };
+
+        TEST(DirectorAdapter, done_ladder) {
+            Plant p;
+            p.install<DoneLadderReactor>();
+            p.start();
+            p.step("emitting initial task", [&] { p.root(Rung<1, 1>{}); });
+            p.expect({"emitting initial task",
+                      "emitting children of Level<1,1>",
+                      "emitting children of Level<2,1>",
+                      "emitting children of Level<2,2>",
+                      "Level<3,1> done",
+                      "Level<3,2> done",
+                      "Level<3,3> done",
+                      "Level<3,4> done",
+                      "testing Level<2,1> children: a:1, b:0",
+                      "testing Level<2,1> children: a:1, b:1",
+                      "Level<2,1> done",
+                      "testing Level<2,2> children: a:1, b:0",
+                      "testing Level<2,2> children: a:1, b:1",
+                      "Level<2,2> done",
+                      "testing Level<1,1> children: a:1, b:0",
+                      "testing Level<1,1> children: a:1, b:1",
+                      "Level<1,1> done"});
+            EXPECT_TRUE(p.plant.extension<DirectorService>().snapshot().tasks.empty()) << "the root's Done removed it";
+        }
+
+        // ---- entire_task / equal_first_best / change_subtask / challenge_child --------------------------------------
+
+        class EntireReactor : public BehaviourReactor {
+        public:
+            EntireReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<Simple<0>>>().then([&events](const Simple<0>& t) { events.push_back(t.msg); });
+                on<Provide<Simple<1>>>().then([&events](const Simple<1>& t) { events.push_back(t.msg); });
+                on<Provide<Complex>>().then([this, &events](const Complex& t) {
+                    events.push_back("emitting tasks from complex " + t.msg);
+                    emit<Task>(std::make_unique<Simple<0>>(Simple<0>{"from complex " + t.msg}));
+                    emit<Task>(std::make_unique<Simple<1>>(Simple<1>{"from complex " + t.msg}));
+                });
+                on<Provide<Blocker>>().then([this, &events] {
+                    events.push_back("emitting blocker simple task");
+                    emit<Task>(std::make_unique<Simple<0>>(Simple<0>{"from blocker"}));
+                });
+            }
+        };
+
+        TEST(DirectorAdapter, entire_task) {
+            Plant p;
+            p.install<EntireReactor>();
+            p.start();
+            p.step("emitting blocker task", [&] { p.root(Blocker{}, 50); });
+            p.step("emitting low priority complex task", [&] { p.root(Complex{"low priority"}, 10); });
+            p.step("emitting high priority complex task", [&] { p.root(Complex{"high priority"}, 100); });
+            p.expect({"emitting blocker task",
+                      "emitting blocker simple task",
+                      "from blocker",
+                      "emitting low priority complex task",
+                      "emitting tasks from complex low priority",
+                      "emitting high priority complex task",
+                      "emitting tasks from complex high priority",
+                      "from complex high priority",
+                      "from complex high priority"});
+        }
+
+        class EqualReactor : public BehaviourReactor {
+        public:
+            EqualReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<SimpleTask>>().then(
+                    [&events](const SimpleTask& t) { events.push_back("simple task from " + t.msg); });
+                on<Provide<Unique<1>>>().then([this, &events] {
+                    events.push_back("runner a");
+                    emit<Task>(std::make_unique<SimpleTask>(SimpleTask{"a"}));
+                });
+                on<Provide<Unique<2>>>().then([this, &events] {
+                    events.push_back("runner b");
+                    emit<Task>(std::make_unique<SimpleTask>(SimpleTask{"b"}));
+                });
+            }
+        };
+
+        TEST(DirectorAdapter, equal_first_best) {
+            Plant p;
+            p.install<EqualReactor>();
+            p.start();
+            p.step("starting a", [&] { p.root(Unique<1>{}, 10); });
+            p.step("starting b", [&] { p.root(Unique<2>{}, 10); });
+            p.step("upping b priority", [&] { p.root(Unique<2>{}, 20); });
+            p.step("upping a priority", [&] { p.root(Unique<1>{}, 20); });
+            p.expect({"starting a",
+                      "runner a",
+                      "simple task from a",
+                      "starting b",
+                      "runner b",
+                      "upping b priority",
+                      "runner b",
+                      "simple task from b",
+                      "upping a priority",
+                      "runner a"});
+        }
+
+        struct ParentN {
+            int subtask = 1;
+        };
+
+        class ChangeSubtaskReactor : public BehaviourReactor {
+        public:
+            ChangeSubtaskReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<ParentN>>().then([this, &events](const ParentN& t) {
+                    events.push_back("parent task with subtask " + std::to_string(t.subtask));
+                    if (t.subtask == 1) {
+                        emit<Task>(std::make_unique<Simple<1>>(Simple<1>{"from parent task"}));
+                    } else {
+                        emit<Task>(std::make_unique<Simple<2>>(Simple<2>{"from parent task"}));
+                    }
+                });
+                on<Provide<Simple<1>>>().then([this, &events](const Simple<1>& t) {
+                    events.push_back("subtask 1 " + t.msg);
+                    emit<Task>(std::make_unique<Simple<2>>(Simple<2>{"from subtask 1"}));
+                });
+                on<Provide<Simple<2>>>().then(
+                    [&events](const Simple<2>& t) { events.push_back("subtask 2 " + t.msg); });
+            }
+        };
+
+        TEST(DirectorAdapter, change_subtask) {
+            Plant p;
+            p.install<ChangeSubtaskReactor>();
+            p.start();
+            p.step("emitting parent task with subtask 1", [&] { p.root(ParentN{1}); });
+            p.step("emitting parent task with subtask 2", [&] { p.root(ParentN{2}); });
+            p.expect({"emitting parent task with subtask 1",
+                      "parent task with subtask 1",
+                      "subtask 1 from parent task",
+                      "subtask 2 from subtask 1",
+                      "emitting parent task with subtask 2",
+                      "parent task with subtask 2",
+                      "subtask 2 from parent task"});
+        }
+
+        class ChallengeChildReactor : public BehaviourReactor {
+        public:
+            ChallengeChildReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<SimpleTask>, Needs<Sub>>().then([this, &events] {
+                    events.push_back("simple task executed");
+                    emit<Task>(std::make_unique<Sub>());
+                });
+                on<Provide<Sub>>().then([&events] { events.push_back("subtask executed"); });
+            }
+        };
+
+        TEST(DirectorAdapter, challenge_child) {
+            Plant p;
+            p.install<ChallengeChildReactor>();
+            p.start();
+            p.step("emitting task 1", [&] { p.root(SimpleTask{"1"}); });
+            p.step("emitting task 2", [&] { p.root(SimpleTask{"2"}); });
+            p.expect({"emitting task 1",
+                      "simple task executed",
+                      "subtask executed",
+                      "emitting task 2",
+                      "simple task executed",
+                      "subtask executed"});
+        }
+
+        // ---- triggered_provider / start_stop_root / wait_task_parallel --------------------------------------------
+
+        class TriggeredReactor : public BehaviourReactor {
+        public:
+            TriggeredReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<TaskA>, Optional<Trigger<Ping>>>().then(
+                    [&events](const TaskA&, RunReason r) { events.push_back("a " + reason(r)); });
+                on<Provide<TaskB>, Optional<Trigger<Ping>>>().then(
+                    [&events](const TaskB&, RunReason r) { events.push_back("b " + reason(r)); });
+            }
+        };
+
+        TEST(DirectorAdapter, triggered_provider) {
+            Plant p;
+            p.install<TriggeredReactor>();
+            p.start();
+            p.step("emitting task a", [&] { p.root(TaskA{}); });
+            p.step("pinging", [&] { p.emit(Ping{}); });
+            p.step("removing task a", [&] { p.remove<TaskA>(); });
+            p.step("pinging", [&] { p.emit(Ping{}); });
+            p.expect({"emitting task a", "a NEW_TASK", "pinging", "a OTHER_TRIGGER", "removing task a", "pinging"});
+        }
+
+        class StartStopRootReactor : public BehaviourReactor {
+        public:
+            StartStopRootReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Start<SimpleTask>>().then([&events](const SimpleTask& t) { events.push_back("started " + t.msg); });
+                on<Provide<SimpleTask>>().then([this, &events](const SimpleTask& t) {
+                    events.push_back("executed " + t.msg);
+                    if (t.msg == "finish") {
+                        emit<Task>(std::make_unique<Done>());
+                    }
+                });
+                on<Stop<SimpleTask>>().then([&events](const SimpleTask& t) { events.push_back("stopped " + t.msg); });
+            }
+        };
+
+        TEST(DirectorAdapter, start_stop_root) {
+            Plant p;
+            p.install<StartStopRootReactor>();
+            p.start();
+            p.step("emitting", [&] { p.root(SimpleTask{"a"}); });
+            p.step("re-emitting", [&] { p.root(SimpleTask{"b"}); });
+            p.step("removing", [&] { p.remove<SimpleTask>(); });
+            p.step("emitting to finish", [&] { p.root(SimpleTask{"finish"}); });
+            p.expect({"emitting",
+                      "started a",
+                      "executed a",
+                      "re-emitting",
+                      "executed b",
+                      "removing",
+                      "stopped b",
+                      "emitting to finish",
+                      "started finish",
+                      "executed finish",
+                      "stopped finish"});
+        }
+
+        class WaitParallelReactor : public BehaviourReactor {
+        public:
+            WaitParallelReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<Parent>>().then([this] {
+                    emit<Task>(std::make_unique<TaskA>());
+                    emit<Task>(std::make_unique<TaskB>());
+                });
+                on<Provide<TaskA>>().then([this, &events](const TaskA&, RunReason r) {
+                    events.push_back("A " + reason(r));
+                    if (r == RunReason::NEW_TASK) {
+                        emit<Task>(std::make_unique<Wait>(Wait{powerplant.clock().now() + 100ms}));
+                    }
+                });
+                on<Provide<TaskB>>().then([this, &events](const TaskB&, RunReason r) {
+                    events.push_back("B " + reason(r));
+                    if (r == RunReason::NEW_TASK) {
+                        emit<Task>(std::make_unique<Wait>(Wait{powerplant.clock().now() + 50ms}));
+                    }
+                });
+            }
+        };
+
+        TEST(DirectorAdapter, wait_task_parallel) {
+            Plant p;
+            p.install<WaitParallelReactor>();
+            p.start();
+            p.step("emitting parent", [&] { p.root(Parent{}); });
+            p.step("advancing 100 ms", [&] { p.plant.advance_by(100ms); });
+            p.expect({"emitting parent", "A NEW_TASK", "B NEW_TASK", "advancing 100 ms", "B WAIT", "A WAIT"});
+        }
+
     }  // namespace
 }  // namespace kestrel::director
