@@ -9,5 +9,5 @@ kestrel_add_test(director_solver_property SOURCES tests/SolverProperty_test.cpp 
 kestrel_add_test(director_state SOURCES tests/DirectorState_test.cpp DEPS kestrel::director_solver)
 kestrel_add_test(director_director SOURCES tests/Director_test.cpp DEPS kestrel::director)
 
-kestrel_add_bench(director SOURCES bench/director_bench.cpp DEPS kestrel::director_solver)
+kestrel_add_bench(director SOURCES bench/director_bench.cpp DEPS kestrel::director)
 kestrel_add_test(director_stress SOURCES tests/DirectorStress_test.cpp DEPS kestrel::director TIMEOUT 120)

@@ -10,6 +10,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "kestrel/director/Behaviour.hpp"
 #include "kestrel/director/Solver.hpp"
 
 namespace {
@@ -158,6 +159,55 @@ namespace {
         }
     }
     BENCHMARK(BM_state_snapshot)->Unit(benchmark::kMicrosecond);
+
+    // the same work through the runtime: a root re-emitted on a stepped plant, its provider emitting 4 subtasks to 4
+    // leaf providers, everything run (scheduling, hooks, callbacks included)
+    template <int I>
+    struct BenchLeaf {
+        int value = 0;
+    };
+    struct BenchRoot {
+        int value = 0;
+    };
+
+    class BenchBehaviour : public kestrel::director::BehaviourReactor {
+    public:
+        explicit BenchBehaviour(kestrel::Environment env) : BehaviourReactor(std::move(env)) {
+            on<Provide<BenchRoot>>().then([this](const BenchRoot& r) {
+                emit<Task>(std::make_unique<BenchLeaf<0>>(BenchLeaf<0>{r.value}), 3);
+                emit<Task>(std::make_unique<BenchLeaf<1>>(BenchLeaf<1>{r.value}), 2);
+                emit<Task>(std::make_unique<BenchLeaf<2>>(BenchLeaf<2>{r.value}), 1, true);
+                emit<Task>(std::make_unique<BenchLeaf<3>>(BenchLeaf<3>{r.value}), 0, true);
+            });
+            leaf<0>();
+            leaf<1>();
+            leaf<2>();
+            leaf<3>();
+        }
+        long runs = 0;
+
+    private:
+        template <int I>
+        void leaf() {
+            on<Provide<BenchLeaf<I>>>().then([this](const BenchLeaf<I>& l) { runs += l.value >= 0 ? 1 : 0; });
+        }
+    };
+
+    void BM_adapter_root_reemit(benchmark::State& state) {
+        kestrel::PowerPlant plant(kestrel::PowerPlant::stepped());
+        plant.install<kestrel::director::Director>();
+        auto& b = plant.install<BenchBehaviour>();
+        plant.start();
+        int i = 0;
+        for (auto _ : state) {
+            kestrel::director::Task::emit(plant, std::make_unique<BenchRoot>(BenchRoot{i++}));
+            plant.run_until_idle();
+        }
+        benchmark::DoNotOptimize(b.runs);
+        // the root and its 4 subtasks
+        state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 5);
+    }
+    BENCHMARK(BM_adapter_root_reemit)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
