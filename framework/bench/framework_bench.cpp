@@ -27,8 +27,10 @@ namespace {
     struct Other {
         double value = 1.0;
     };
+    /// pixels left uninitialised so making an image does not sweep the caches before the timed emit
     struct Image {
-        std::vector<std::uint8_t> pixels;
+        std::unique_ptr<std::uint8_t[]> pixels;  // NOLINT(cppcoreguidelines-avoid-c-arrays)
+        std::size_t bytes = 0;
     };
 
     std::int64_t steady_ns() {
@@ -173,19 +175,24 @@ namespace {
                 held = plant.get<Image>();
                 viewer.kept.clear();
                 for (int i = 0; i < 32; ++i) {
-                    ready.push_back(std::make_unique<Image>(Image{std::vector<std::uint8_t>(bytes, 1)}));
+                    ready.push_back(
+                        std::make_unique<Image>(Image{std::make_unique_for_overwrite<std::uint8_t[]>(bytes), bytes}));
                 }
             }
             auto image = std::move(ready.back());
             ready.pop_back();
-            const auto t0 = std::chrono::steady_clock::now();
+            const std::uint8_t* where = image->pixels.get();
+            const auto t0             = std::chrono::steady_clock::now();
             plant.emit<Scope::INLINE>(std::move(image));
             const auto t1 = std::chrono::steady_clock::now();
+            if (viewer.kept.back()->pixels.get() != where) {
+                state.SkipWithError("the image was copied");
+            }
             state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
         }
         state.SetLabel(std::to_string(bytes) + " bytes");
     }
-    BENCHMARK(BM_ImageHandOff)->Arg(64)->Arg(600 * 1024)->Arg(6 * 1024 * 1024)->UseManualTime();
+    BENCHMARK(BM_ImageHandOff)->Arg(64)->Arg(600 * 1024)->Arg(6 * 1024 * 1024)->UseManualTime()->Iterations(3200);
 
     /// inline emit with and without a With<> co-datum: the difference is the cost of the lookup
     void BM_WithLookup(benchmark::State& state) {

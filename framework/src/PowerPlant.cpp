@@ -70,6 +70,24 @@ namespace kestrel {
             return copy;
         }
 
+        void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+            __builtin_ia32_pause();
+#endif
+        }
+
+        /// take a briefly-held lock by spinning on try_lock first: a futex sleep and wake-up costs far more than
+        /// the few hundred nanoseconds the other side holds the scheduler lock
+        void acquire(std::unique_lock<std::mutex>& lock) {
+            for (int i = 0; i < 256; ++i) {
+                if (lock.try_lock()) {
+                    return;
+                }
+                cpu_relax();
+            }
+            lock.lock();
+        }
+
         thread_local Task* current_task    = nullptr;
         thread_local int exception_logging = 0;
     }  // namespace
@@ -131,7 +149,7 @@ namespace kestrel {
         std::array<std::deque<std::unique_ptr<Task>>, BANDS> pool;
         std::array<std::deque<std::unique_ptr<Task>>, BANDS> main;
         std::size_t queued = 0;
-        std::atomic<std::size_t> pool_queued{0};  ///< readable without the lock, for spinning workers
+        std::atomic<long> pool_queued{0};  ///< readable without the lock, for spinning workers (may lag the queue)
         std::unordered_map<TypeKey, int> groups_held;
         int running          = 0;
         int sleepers         = 0;
@@ -214,8 +232,12 @@ namespace kestrel {
         /// queue a task; refused (false) once shutdown began, except Shutdown's own tasks
         bool enqueue(std::unique_ptr<Task> task) {
             std::unique_ptr<Task> refused;
+            bool to_pool     = false;
+            bool wake_main   = false;
+            bool wake_worker = false;
             {
-                const std::lock_guard lock(mutex);
+                std::unique_lock lock(mutex, std::defer_lock);
+                acquire(lock);
                 if ((state == State::STOPPING || state == State::STOPPED) && !task->shutdown_) {
                     refused = std::move(task);
                 } else {
@@ -223,15 +245,19 @@ namespace kestrel {
                     auto& queues       = on_main ? main : pool;
                     queues.at(band_of(task->priority)).push_back(std::move(task));
                     ++queued;
-                    if (!on_main) {
-                        pool_queued.fetch_add(1, std::memory_order_release);
-                    }
-                    if (on_main) {
-                        main_cv.notify_one();
-                    } else if (sleepers > 0) {
-                        work_cv.notify_one();
-                    }
+                    to_pool     = !on_main;
+                    wake_main   = on_main;
+                    wake_worker = !on_main && sleepers > 0;
                 }
+            }
+            // announced and notified only after the lock is free, so the woken thread does not block on it
+            if (to_pool) {
+                pool_queued.fetch_add(1, std::memory_order_release);
+            }
+            if (wake_main) {
+                main_cv.notify_one();
+            } else if (wake_worker) {
+                work_cv.notify_one();
             }
             return refused == nullptr;
         }
@@ -362,7 +388,7 @@ namespace kestrel {
                 if (auto task = pop(pool, true)) {
                     lock.unlock();
                     run_task(*task);
-                    lock.lock();
+                    acquire(lock);
                     const bool idle = finish(*task);
                     // destroy the task (and its data) outside the lock
                     lock.unlock();
@@ -370,7 +396,7 @@ namespace kestrel {
                     if (idle) {
                         fire_idle();
                     }
-                    lock.lock();
+                    acquire(lock);
                     continue;
                 }
                 if (state == State::STOPPING &&
@@ -378,33 +404,35 @@ namespace kestrel {
                     main_cv.notify_all();
                     return;
                 }
+                // spin a little before sleeping: a task that arrives soon starts without a futex wake-up
+                if (spin_for_work(lock)) {
+                    continue;
+                }
                 ++sleepers;
                 work_cv.wait(lock);
                 --sleepers;
             }
         }
 
-        /// lock held on entry and exit; true if work appeared within the spin budget
+        /// lock held on entry and exit; true if work appeared within the spin budget or the state changed
         bool spin_for_work(std::unique_lock<std::mutex>& lock) {
             const auto budget = plant.options_.spin;
             if (budget.count() <= 0 || state != State::RUNNING) {
                 return false;
             }
-            const std::size_t blocked =
-                pool_queued.load(std::memory_order_relaxed);  // group-blocked tasks are not new work
+            const long blocked = pool_queued.load(std::memory_order_relaxed);  // group-blocked tasks are not new work
             lock.unlock();
             const auto end = std::chrono::steady_clock::now() + budget;
             bool found     = false;
             while (!found && std::chrono::steady_clock::now() < end) {
                 for (int i = 0; i < 64 && !found; ++i) {
                     found = pool_queued.load(std::memory_order_acquire) > blocked;
-#if defined(__x86_64__) || defined(__i386__)
-                    __builtin_ia32_pause();
-#endif
+                    cpu_relax();
                 }
             }
-            lock.lock();
-            return found;
+            acquire(lock);
+            // a shutdown during the spin must be seen before sleeping, or its wake-up is lost
+            return found || state != State::RUNNING;
         }
 
         void main_loop() {
@@ -728,7 +756,7 @@ namespace kestrel {
                         }
                         s.queued -= q.size();
                         if (queues == &s.pool) {
-                            s.pool_queued.fetch_sub(q.size(), std::memory_order_release);
+                            s.pool_queued.fetch_sub(static_cast<long>(q.size()), std::memory_order_release);
                         }
                         q.clear();
                     }
