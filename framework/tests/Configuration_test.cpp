@@ -114,6 +114,18 @@ TEST(Configuration, LayersMergeMapsAndReplaceScalarsAndSequences) {
     EXPECT_EQ(c.name, "base");
 }
 
+TEST(Configuration, ANullInAnOverrideUnsetsTheKeyToTheStructDefault) {
+    const ConfigDir dir("null");
+    write_layers(dir);
+    dir.write("soccer/Walk.yaml", "name: ~\n");
+    PowerPlant plant(PowerPlant::stepped());
+    plant.extension<ConfigurationService>().set_layers(layers(dir));
+    auto& walk = plant.install<Walk>();
+    ASSERT_EQ(walk.seen.size(), 1U);
+    EXPECT_EQ(walk.seen[0].name, "default");  // neither the default file's "base" nor a null
+    EXPECT_DOUBLE_EQ(walk.seen[0].height, 0.05);
+}
+
 TEST(Configuration, EditingAnOverrideReRunsTheReactionOnceWithMergedValues) {
     const ConfigDir dir("reload");
     write_layers(dir);
