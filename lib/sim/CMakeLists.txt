@@ -40,3 +40,8 @@ kestrel_add_test(sim_renderer SOURCES tests/Renderer_test.cpp DEPS kestrel::sim_
 kestrel_add_test(sim_png SOURCES tests/Png_test.cpp DEPS kestrel::sim_render PNG::PNG)
 
 kestrel_add_bench(sim SOURCES bench/Sim_bench.cpp DEPS kestrel::sim_render mujoco::mujoco)
+
+# reading world descriptions from YAML (lib/config)
+kestrel_add_library(sim_config SOURCES src/WorldDescription_config.cpp
+    PUBLIC kestrel::sim PRIVATE kestrel::config kestrel::field_config)
+kestrel_add_test(sim_world_config SOURCES tests/WorldDescription_config_test.cpp DEPS kestrel::sim_config kestrel::config)

@@ -380,6 +380,8 @@ namespace kestrel::sim {
             << "    <headlight ambient=\"0.35 0.35 0.35\" diffuse=\"0.45 0.45 0.45\" specular=\"0 0 0\"/>\n"
             << "  </visual>\n"
             << "  <asset>\n"
+            << "    <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"0.85 0.9 0.97\" "
+               "rgb2=\"0.45 0.6 0.85\" width=\"256\" height=\"256\"/>\n"
             << "    <texture name=\"field\" type=\"2d\" file=\"" << FIELD_TEXTURE_FILE << "\"/>\n"
             << "    <material name=\"field\" texture=\"field\" texrepeat=\"1 1\" specular=\"0\" shininess=\"0\" "
                "reflectance=\"0\"/>\n"
