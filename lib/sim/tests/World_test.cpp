@@ -198,6 +198,29 @@ namespace kestrel::sim {
             EXPECT_NEAR(world.Hft(0).translation().x(), -1.0, 0.02);
         }
 
+        TEST(World, LabSizedField) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            auto description                      = one_robot(urdf);
+            description.field.length              = 6.0;
+            description.field.width               = 4.5;
+            description.field.goal.width          = 1.8;
+            description.field.goal_area_width     = 2.9;
+            description.field.penalty_area_width  = 3.9;
+            description.field.penalty_area_length = 1.9;
+            description.field.goal_area_length    = 0.9;
+            World world(description);
+            // the floor covers the smaller field and its border, and the goals stand on its goal lines
+            const mjModel* m = world.model();
+            const int floor  = world.floor_geom();
+            EXPECT_NEAR(m->geom_size[3 * floor + 0], 4.0, 1e-12);
+            EXPECT_NEAR(m->geom_size[3 * floor + 1], 3.25, 1e-12);
+            const int post = mj_name2id(m, mjOBJ_GEOM, "goal_post_own_left");
+            EXPECT_NEAR(m->geom_pos[3 * post + 0], 3.0, 1e-12);
+            EXPECT_NEAR(m->geom_pos[3 * post + 1], 0.95, 1e-12);
+            world.step(500);
+            EXPECT_GT(world.Hft(0).translation().z(), 0.4);
+        }
+
         TEST(World, GeomLabels) {
             KESTREL_NUGUS_OR_SKIP(urdf);
             World world(one_robot(urdf));

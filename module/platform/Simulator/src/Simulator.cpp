@@ -51,10 +51,16 @@ namespace kestrel::module::platform {
         };
 
         // servo targets go straight to the actuators
-        on<Trigger<ServoTargets>>().then("servo targets", [state](const ServoTargets& targets) {
+        on<Trigger<ServoTargets>>().then("servo targets", [this, state](const ServoTargets& targets) {
             const std::lock_guard lock(state->mutex);
             for (const auto& t : targets.targets) {
+                // a target for a servo the robot does not have is a bug upstream: say so, apply the rest
                 if (t.id < 0 || t.id >= state->world.servo_count()) {
+                    log<WARN>("ServoTargets: no servo ",
+                              t.id,
+                              " (the robot has ",
+                              state->world.servo_count(),
+                              "); target ignored");
                     continue;
                 }
                 state->world.set_servo(state->robot, t.id, sim::ServoTarget{t.position, t.gain, t.torque_enabled});
