@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// @file
+/// Motion tasks (Director tasks of the skill and actuation layers) and the walk's state.
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace kestrel::message::motion {
+
+    /// Skill task: walk with a velocity command.
+    struct Walk {
+        Eigen::Vector3d velocity_target = Eigen::Vector3d::Zero();  ///< (m/s, m/s, rad/s) in the torso frame {t}
+    };
+
+    /// Skill task: kick the ball; the foot on the ball's side kicks.
+    struct Kick {
+        Eigen::Vector3d rBTt = Eigen::Vector3d(0.25, -0.14, 0.0);  ///< (m) ball centre in the torso frame {t}
+    };
+
+    /// One servo's command.
+    struct ServoCommand {
+        int id          = 0;    ///< servo index (ServoID)
+        double position = 0.0;  ///< rad
+        double gain     = 1.0;  ///< fraction [0, 1] of the nominal position gain
+        double torque   = 1.0;  ///< fraction [0, 1]; 0 = limp
+    };
+
+    /// Actuation task: the body's servos (legs and arms) at once; provided by actuation/Servos.
+    struct BodyServos {
+        std::vector<ServoCommand> commands;  ///< (n) any subset of the servos
+    };
+
+    /// What the walk engine is doing (emitted by skill/Walk when it changes).
+    struct WalkState {
+        enum class State : std::uint8_t { UNKNOWN = 0, STARTING = 1, WALKING = 2, STOPPING = 3, STOPPED = 4 };
+        State state                     = State::UNKNOWN;
+        Eigen::Vector3d velocity_target = Eigen::Vector3d::Zero();  ///< (m/s, m/s, rad/s) the slew-limited command
+    };
+
+}  // namespace kestrel::message::motion

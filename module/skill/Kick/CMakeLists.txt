@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: MIT
+kestrel_add_library(module_skill_Kick
+    SOURCES src/Kick.cpp
+    PUBLIC kestrel::director kestrel::framework kestrel::message
+    PRIVATE kestrel::script_config kestrel::nugus)
+target_include_directories(kestrel_module_skill_Kick PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(kestrel_module_skill_Kick PRIVATE KESTREL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+kestrel_add_test(skill_WalkKick SOURCES tests/WalkKick_test.cpp
+    DEPS kestrel::module_skill_Kick kestrel::module_skill_Walk kestrel::module_actuation_Servos
+         kestrel::module_input_SensorFilter kestrel::module_platform_Simulator kestrel::director)

@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: MIT
+#include "Kick.hpp"
+
+#include <array>
+#include <chrono>
+#include <optional>
+#include <vector>
+
+#include "kestrel/message/behaviour.hpp"
+#include "kestrel/message/input.hpp"
+#include "kestrel/message/motion.hpp"
+#include "kestrel/nugus/ServoTable.hpp"
+#include "kestrel/script/Script_config.hpp"
+
+namespace kestrel::module::skill {
+
+    using message::behaviour::Stability;
+    using message::motion::BodyServos;
+    using KickTask = message::motion::Kick;
+
+    struct Kick::State {
+        std::vector<double> joints = std::vector<double>(nugus::SERVO_COUNT, 0.0);  ///< rad, latest encoders
+        std::optional<script::Timeline> timeline;
+        Clock::time_point start{};
+    };
+
+    Kick::Kick(Environment environment) : BehaviourReactor(std::move(environment)), state_(std::make_shared<State>()) {
+        auto state = state_;
+        on<Trigger<message::input::Sensors>>().then("joints", [state](const message::input::Sensors& s) {
+            if (s.servo_position.size() == state->joints.size()) {
+                state->joints = s.servo_position;
+            }
+        });
+
+        on<Provide<KickTask>,
+           Needs<BodyServos>,
+           When<Stability, std::greater_equal, Stability::STANDING>,
+           Every<100, Per<std::chrono::seconds>>>()
+            .then("kick", [this, state](const KickTask& task, RunReason reason) {
+                State& s = *state;
+                if (reason == RunReason::NEW_TASK || !s.timeline) {
+                    // the foot on the ball's side kicks; the script starts from where the joints are
+                    std::array<std::string_view, nugus::SERVO_COUNT> names{};
+                    for (std::size_t i = 0; i < names.size(); ++i) {
+                        names[i] = nugus::SERVO_TABLE[i].name;
+                    }
+                    const bool left = task.rBTt.y() > 0.0;
+                    const auto file = std::filesystem::path(KESTREL_SOURCE_DIR) / "robot/nugus/scripts" /
+                                      (left ? "KickLeft.yaml" : "KickRight.yaml");
+                    s.timeline.emplace(script::load_script(file, names), s.joints);
+                    s.start = powerplant.clock().now();
+                    log<INFO>("kicking with the", left ? "left" : "right", "foot");
+                }
+                const double t = std::chrono::duration<double>(powerplant.clock().now() - s.start).count();
+                if (s.timeline->finished(t)) {
+                    s.timeline.reset();
+                    emit<Task>(std::make_unique<director::Done>());
+                    return;
+                }
+                std::vector<script::Setpoint> sp(nugus::SERVO_COUNT);
+                s.timeline->sample(t, sp);
+                auto body = std::make_unique<BodyServos>();
+                for (std::size_t i = 0; i < sp.size(); ++i) {
+                    if (sp[i].active) {
+                        body->commands.push_back({static_cast<int>(i), sp[i].position, sp[i].gain, sp[i].torque});
+                    }
+                }
+                emit<Task>(std::move(body));
+            });
+    }
+
+}  // namespace kestrel::module::skill

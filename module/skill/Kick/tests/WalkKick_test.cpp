@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: MIT
+// The walk-kick soft transition on the simulated NUgus through the Director: a kick task outranking a walk task
+// waits until the walk has finished its step and reported STANDING, then kicks; afterwards the walk resumes.
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "Kick.hpp"
+#include "Lockstep.hpp"
+#include "SensorFilter.hpp"
+#include "Servos.hpp"
+#include "Simulator.hpp"
+#include "Walk.hpp"
+#include "kestrel/director/Director.hpp"
+#include "kestrel/framework/Configuration.hpp"
+#include "kestrel/message/behaviour.hpp"
+#include "kestrel/message/motion.hpp"
+#include "kestrel/message/platform.hpp"
+
+namespace kestrel::module::skill {
+    namespace {
+
+        using namespace std::chrono_literals;
+        using message::behaviour::Stability;
+        using message::motion::WalkState;
+
+        /// Emits the root tasks (walk from the start, kick at 3 s) and writes down what happens, in order.
+        class Play : public director::BehaviourReactor {
+        public:
+            Play(Environment env, std::vector<std::string>& events) : BehaviourReactor(std::move(env)) {
+                on<Trigger<message::platform::RawSensors>>().then([this,
+                                                                   &events](const message::platform::RawSensors& s) {
+                    if (!walking_) {
+                        walking_ = true;
+                        emit<Task>(std::make_unique<message::motion::Walk>(message::motion::Walk{{0.2, 0.0, 0.0}}), 10);
+                        events.push_back("walk task");
+                    }
+                    if (!kicked_ && s.timestamp >= Clock::time_point(3s)) {
+                        kicked_ = true;
+                        emit<Task>(std::make_unique<message::motion::Kick>(), 20);
+                        events.push_back("kick task");
+                    }
+                });
+                on<Trigger<Stability>>().then([&events](const Stability& s) {
+                    events.push_back("stability " + std::string(message::behaviour::to_string(s)));
+                });
+                on<Trigger<WalkState>>().then([&events](const WalkState& w) {
+                    static const char* names[] = {"UNKNOWN", "STARTING", "WALKING", "STOPPING", "STOPPED"};
+                    events.push_back(std::string("walk ") + names[static_cast<int>(w.state)]);
+                });
+                // the kick's batches are the only ones that command the head (the script lists every servo)
+                on<Trigger<message::platform::ServoTargets>>().then(
+                    [this, &events](const message::platform::ServoTargets& t) {
+                        const bool kick =
+                            std::any_of(t.targets.begin(), t.targets.end(), [](const auto& s) { return s.id == 18; });
+                        if (kick != kicking_) {
+                            kicking_ = kick;
+                            events.push_back(kick ? "kick servos" : "walk servos");
+                        }
+                    });
+            }
+
+        private:
+            bool walking_ = false;
+            bool kicked_  = false;
+            bool kicking_ = false;
+        };
+
+        std::filesystem::path config_root() {
+            const auto root = std::filesystem::temp_directory_path() / "kestrel_walk_kick_config";
+            std::filesystem::create_directories(root);
+            for (const char* f : {"module/platform/Simulator/config/Simulator.yaml",
+                                  "module/input/SensorFilter/config/SensorFilter.yaml",
+                                  "module/skill/Walk/config/Walk.yaml"}) {
+                const std::filesystem::path src = std::filesystem::path(KESTREL_SOURCE_DIR) / f;
+                std::filesystem::copy_file(
+                    src, root / src.filename(), std::filesystem::copy_options::overwrite_existing);
+            }
+            return root;
+        }
+
+        std::size_t index_of(const std::vector<std::string>& events, const std::string& e, std::size_t from = 0) {
+            for (std::size_t i = from; i < events.size(); ++i) {
+                if (events[i] == e) {
+                    return i;
+                }
+            }
+            return events.size();
+        }
+
+        TEST(WalkKick, KickWaitsForTheStepToEndAndStandingThenKicks) {
+            sim::WorldDescription w;
+            w.robot = sim::nugus_robot();
+            w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(-1.0, -2.2, 0.0), sim::nugus_stand_pose()});
+            w.ball_position = Eigen::Vector3d(0.0, 2.5, w.ball.radius);
+            sim::World world(w);
+
+            std::vector<std::string> events;
+            PowerPlant plant(PowerPlant::stepped());
+            plant.extension<ConfigurationService>().set_layers(ConfigurationLayers{config_root(), "", "", "", 200ms});
+            plant.install<director::Director>();
+            plant.install<platform::Simulator>(world, 0, nullptr);
+            plant.install<input::SensorFilter>();
+            plant.install<actuation::Servos>();
+            plant.install<Walk>();
+            plant.install<Kick>();
+            plant.install<Play>(events);
+            plant.start();
+            platform::Lockstep lockstep(world);
+            lockstep.add(plant);
+            lockstep.run_for(12.0);
+
+            std::string all;
+            for (const auto& e : events) {
+                all += e + "\n";
+            }
+            const std::size_t kick_task = index_of(events, "kick task");
+            const std::size_t stopping  = index_of(events, "walk STOPPING", kick_task);
+            const std::size_t stopped   = index_of(events, "walk STOPPED", kick_task);
+            const std::size_t standing  = index_of(events, "stability STANDING", kick_task);
+            const std::size_t kick      = index_of(events, "kick servos");
+            const std::size_t resumed   = index_of(events, "walk servos", kick);
+            ASSERT_LT(kick_task, events.size()) << all;
+            EXPECT_LT(index_of(events, "walk WALKING"), kick_task) << all;
+            // the kick waited: the walk finished its step and stopped, reported STANDING, and only then the kick ran
+            EXPECT_LT(kick_task, stopping) << all;
+            EXPECT_LT(stopping, stopped) << all;
+            EXPECT_LT(stopped, standing) << all;
+            EXPECT_LT(standing, kick) << all;
+            ASSERT_LT(kick, events.size()) << all;
+            // after the kick (Done) the walk task takes the legs back
+            EXPECT_LT(resumed, events.size()) << all;
+            EXPECT_GT(world.Hft(0).linear()(2, 2), 0.9) << "the robot fell\n" << all;
+            std::cout << all;
+        }
+
+    }  // namespace
+}  // namespace kestrel::module::skill
