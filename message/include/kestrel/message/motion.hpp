@@ -20,6 +20,12 @@ namespace kestrel::message::motion {
         Eigen::Vector3d rBTt = Eigen::Vector3d(0.25, -0.14, 0.0);  ///< (m) ball centre in the torso frame {t}
     };
 
+    /// Skill task: point the head camera at a point or along a direction.
+    struct Look {
+        Eigen::Vector3d target = Eigen::Vector3d::UnitX();  ///< (m) point rPTt, or a direction uPTt, in the torso frame
+        bool is_point          = false;                     ///< true: target is a point; false: a direction
+    };
+
     /// One servo's command.
     struct ServoCommand {
         int id          = 0;    ///< servo index (ServoID)
@@ -31,6 +37,11 @@ namespace kestrel::message::motion {
     /// Actuation task: the body's servos (legs and arms) at once; provided by actuation/Servos.
     struct BodyServos {
         std::vector<ServoCommand> commands;  ///< (n) any subset of the servos
+    };
+
+    /// Actuation task: the two head servos; provided by actuation/Servos.
+    struct HeadServos {
+        std::vector<ServoCommand> commands;  ///< (n) HEAD_YAW and/or HEAD_PITCH
     };
 
     /// What the walk engine is doing (emitted by skill/Walk when it changes).

@@ -10,14 +10,17 @@ namespace kestrel::module::actuation {
 
     Servos::Servos(Environment environment) : BehaviourReactor(std::move(environment)) {
         // every new task is one batch of servo targets for the platform
-        on<Provide<BodyServos>>().then("servos", [this](const BodyServos& task) {
+        auto send = [this](const std::vector<message::motion::ServoCommand>& commands) {
             auto targets  = std::make_unique<message::platform::ServoTargets>();
             targets->time = powerplant.clock().now();
-            for (const auto& c : task.commands) {
+            for (const auto& c : commands) {
                 targets->targets.push_back({c.id, c.position, c.gain, c.torque > 0.0});
             }
             emit(std::move(targets));
-        });
+        };
+        on<Provide<BodyServos>>().then("body", [send](const BodyServos& task) { send(task.commands); });
+        on<Provide<message::motion::HeadServos>>().then(
+            "head", [send](const message::motion::HeadServos& task) { send(task.commands); });
     }
 
 }  // namespace kestrel::module::actuation

@@ -5,9 +5,10 @@
 
 namespace kestrel::module::actuation {
 
-    /// Servos: the body's servo group as a Director provider. Whoever holds BodyServos drives the legs and arms.
+    /// Servos: the servo groups as Director providers. Whoever holds BodyServos drives the legs and arms, whoever
+    /// holds HeadServos the head.
     ///
-    /// Consumes: message::motion::BodyServos (Provide)
+    /// Consumes: message::motion::BodyServos (Provide), message::motion::HeadServos (Provide)
     /// Emits:    message::platform::ServoTargets, one batch per task
     /// Config:   none
     class Servos : public director::BehaviourReactor {
