@@ -11,10 +11,10 @@ namespace kestrel::script {
 
     /// One servo's goal in a keyframe.
     struct Target {
-        std::size_t servo = 0;     ///< servo index (for the NUgus: ServoID order 0..19)
-        double position   = 0.0;   ///< rad, joint angle to reach at the end of the frame
-        double gain       = 1.0;   ///< fraction [0, 1] of the servo's nominal position gain while moving and holding
-        double torque     = 1.0;   ///< fraction of full torque, 0 (limp) .. 1
+        std::size_t servo = 0;    ///< servo index (for the NUgus: ServoID order 0..19)
+        double position   = 0.0;  ///< rad, joint angle to reach at the end of the frame
+        double gain       = 1.0;  ///< fraction [0, 1] of the servo's nominal position gain while moving and holding
+        double torque     = 1.0;  ///< fraction of full torque, 0 (limp) .. 1
     };
 
     /// A keyframe: the listed servos reach their targets `duration` after the previous frame ends. Servos not
