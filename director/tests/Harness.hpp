@@ -138,7 +138,13 @@ namespace kestrel::director::test {
             int guard = 0;
             flush_inline();
             while (!queue.empty()) {
-                ASSERT_LT(++guard, 100000) << "run queue never became idle";
+                if (++guard >= max_runs) {
+                    // a behaviour graph that never settles: fail, or (property tests) count it and cut it off
+                    ++livelocks;
+                    ASSERT_TRUE(tolerate_livelock) << "run queue never became idle";
+                    queue.clear();
+                    break;
+                }
                 Pending r = queue.front();
                 queue.pop_front();
                 execute(r.request, std::move(r.uses), false);
@@ -191,6 +197,9 @@ namespace kestrel::director::test {
         std::chrono::nanoseconds now{0};
         bool check_invariants  = true;
         bool capture_uses_info = true;
+        int max_runs           = 100000;
+        bool tolerate_livelock = false;
+        int livelocks          = 0;
         TypeId n_types         = 0;
         std::vector<std::pair<ProviderId, Pack>> inline_packs;
 

@@ -70,6 +70,24 @@ namespace kestrel {
             return copy;
         }
 
+        void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+            __builtin_ia32_pause();
+#endif
+        }
+
+        /// take a briefly-held lock by spinning on try_lock first: a futex sleep and wake-up costs far more than
+        /// the few hundred nanoseconds the other side holds the scheduler lock
+        void acquire(std::unique_lock<std::mutex>& lock) {
+            for (int i = 0; i < 256; ++i) {
+                if (lock.try_lock()) {
+                    return;
+                }
+                cpu_relax();
+            }
+            lock.lock();
+        }
+
         thread_local Task* current_task    = nullptr;
         thread_local int exception_logging = 0;
     }  // namespace
@@ -95,7 +113,8 @@ namespace kestrel {
         struct Timer {
             std::weak_ptr<Reaction> reaction;  ///< Every timers
             Clock::duration period{};
-            std::optional<Emission> delayed;  ///< delay emits
+            bool delay = false;  ///< a delay emit of `emission` (else an Every timer)
+            Emission emission;
         };
         using TimerKey = std::pair<Clock::time_point, std::uint64_t>;
         enum class State { INIT, RUNNING, STOPPING, STOPPED };
@@ -130,6 +149,7 @@ namespace kestrel {
         std::array<std::deque<std::unique_ptr<Task>>, BANDS> pool;
         std::array<std::deque<std::unique_ptr<Task>>, BANDS> main;
         std::size_t queued = 0;
+        std::atomic<long> pool_queued{0};  ///< readable without the lock, for spinning workers (may lag the queue)
         std::unordered_map<TypeKey, int> groups_held;
         int running          = 0;
         int sleepers         = 0;
@@ -212,8 +232,12 @@ namespace kestrel {
         /// queue a task; refused (false) once shutdown began, except Shutdown's own tasks
         bool enqueue(std::unique_ptr<Task> task) {
             std::unique_ptr<Task> refused;
+            bool to_pool     = false;
+            bool wake_main   = false;
+            bool wake_worker = false;
             {
-                const std::lock_guard lock(mutex);
+                std::unique_lock lock(mutex, std::defer_lock);
+                acquire(lock);
                 if ((state == State::STOPPING || state == State::STOPPED) && !task->shutdown_) {
                     refused = std::move(task);
                 } else {
@@ -221,12 +245,19 @@ namespace kestrel {
                     auto& queues       = on_main ? main : pool;
                     queues.at(band_of(task->priority)).push_back(std::move(task));
                     ++queued;
-                    if (on_main) {
-                        main_cv.notify_one();
-                    } else if (sleepers > 0) {
-                        work_cv.notify_one();
-                    }
+                    to_pool     = !on_main;
+                    wake_main   = on_main;
+                    wake_worker = !on_main && sleepers > 0;
                 }
+            }
+            // announced and notified only after the lock is free, so the woken thread does not block on it
+            if (to_pool) {
+                pool_queued.fetch_add(1, std::memory_order_release);
+            }
+            if (wake_main) {
+                main_cv.notify_one();
+            } else if (wake_worker) {
+                work_cv.notify_one();
             }
             return refused == nullptr;
         }
@@ -289,6 +320,7 @@ namespace kestrel {
 
         /// highest band first, FIFO within a band, skipping tasks whose groups are full (they wait in place)
         std::unique_ptr<Task> pop(std::array<std::deque<std::unique_ptr<Task>>, BANDS>& queues, bool use_groups) {
+            const bool from_pool = &queues == &pool;
             for (auto& queue : queues) {
                 for (auto it = queue.begin(); it != queue.end(); ++it) {
                     if (use_groups && !groups_free(**it)) {
@@ -297,6 +329,9 @@ namespace kestrel {
                     std::unique_ptr<Task> task = std::move(*it);
                     queue.erase(it);
                     --queued;
+                    if (from_pool) {
+                        pool_queued.fetch_sub(1, std::memory_order_release);
+                    }
                     ++running;
                     for (const auto& [key, concurrency] : task->reaction->groups_) {
                         ++groups_held[key];
@@ -353,7 +388,7 @@ namespace kestrel {
                 if (auto task = pop(pool, true)) {
                     lock.unlock();
                     run_task(*task);
-                    lock.lock();
+                    acquire(lock);
                     const bool idle = finish(*task);
                     // destroy the task (and its data) outside the lock
                     lock.unlock();
@@ -361,7 +396,7 @@ namespace kestrel {
                     if (idle) {
                         fire_idle();
                     }
-                    lock.lock();
+                    acquire(lock);
                     continue;
                 }
                 if (state == State::STOPPING &&
@@ -369,10 +404,35 @@ namespace kestrel {
                     main_cv.notify_all();
                     return;
                 }
+                // spin a little before sleeping: a task that arrives soon starts without a futex wake-up
+                if (spin_for_work(lock)) {
+                    continue;
+                }
                 ++sleepers;
                 work_cv.wait(lock);
                 --sleepers;
             }
+        }
+
+        /// lock held on entry and exit; true if work appeared within the spin budget or the state changed
+        bool spin_for_work(std::unique_lock<std::mutex>& lock) {
+            const auto budget = plant.options_.spin;
+            if (budget.count() <= 0 || state != State::RUNNING) {
+                return false;
+            }
+            const long blocked = pool_queued.load(std::memory_order_relaxed);  // group-blocked tasks are not new work
+            lock.unlock();
+            const auto end = std::chrono::steady_clock::now() + budget;
+            bool found     = false;
+            while (!found && std::chrono::steady_clock::now() < end) {
+                for (int i = 0; i < 64 && !found; ++i) {
+                    found = pool_queued.load(std::memory_order_acquire) > blocked;
+                    cpu_relax();
+                }
+            }
+            acquire(lock);
+            // a shutdown during the spin must be seen before sleeping, or its wake-up is lost
+            return found || state != State::RUNNING;
         }
 
         void main_loop() {
@@ -449,7 +509,7 @@ namespace kestrel {
             auto node                   = timers.extract(timers.begin());
             const Clock::time_point due = node.key().first;
             Timer timer                 = std::move(node.mapped());
-            if (!timer.delayed) {
+            if (!timer.delay) {
                 auto r = timer.reaction.lock();
                 if (!r || !r->bound()) {
                     return std::pair{due, Timer{}};
@@ -461,8 +521,8 @@ namespace kestrel {
 
         /// run one due timer (lock not held)
         void fire(Timer& timer) {
-            if (timer.delayed) {
-                plant.emit_erased(Scope::LOCAL, *timer.delayed);
+            if (timer.delay) {
+                plant.emit_erased(Scope::LOCAL, timer.emission);
                 bool idle = false;
                 {
                     const std::lock_guard lock(mutex);
@@ -507,7 +567,7 @@ namespace kestrel {
         void arm_every() {
             const auto now = plant.clock_.now();
             for (auto& [reaction, period] : unarmed_every) {
-                add_timer(now + period, Timer{reaction, period, std::nullopt});
+                add_timer(now + period, Timer{reaction, period, false, {}});
             }
             unarmed_every.clear();
         }
@@ -695,6 +755,9 @@ namespace kestrel {
                             dropped.push_back(std::move(t));
                         }
                         s.queued -= q.size();
+                        if (queues == &s.pool) {
+                            s.pool_queued.fetch_sub(static_cast<long>(q.size()), std::memory_order_release);
+                        }
                         q.clear();
                     }
                 }
@@ -856,7 +919,7 @@ namespace kestrel {
             return;
         }
         ++s.pending_delays;
-        s.add_timer(when, Impl::Timer{{}, {}, std::move(emission)});
+        s.add_timer(when, Impl::Timer{{}, {}, true, std::move(emission)});
     }
 
     std::shared_ptr<const void> PowerPlant::latest(TypeKey type) const {
@@ -939,7 +1002,7 @@ namespace kestrel {
         if (s.state == Impl::State::INIT) {
             s.unarmed_every.emplace_back(reaction, period);
         } else if (s.state == Impl::State::RUNNING) {
-            s.add_timer(clock_.now() + period, Impl::Timer{reaction, period, std::nullopt});
+            s.add_timer(clock_.now() + period, Impl::Timer{reaction, period, false, {}});
         }
     }
 
