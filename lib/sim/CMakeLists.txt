@@ -45,3 +45,7 @@ kestrel_add_bench(sim SOURCES bench/Sim_bench.cpp DEPS kestrel::sim_render mujoc
 kestrel_add_library(sim_config SOURCES src/WorldDescription_config.cpp
     PUBLIC kestrel::sim PRIVATE kestrel::config kestrel::field_config)
 kestrel_add_test(sim_world_config SOURCES tests/WorldDescription_config_test.cpp DEPS kestrel::sim_config kestrel::config)
+
+# tests that create OpenGL contexts: libOSMesa's own small per-context leak is suppressed for LeakSanitizer
+set(KESTREL_SIM_LSAN "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tests/lsan.supp" CACHE INTERNAL "")
+set_tests_properties(sim_renderer PROPERTIES ENVIRONMENT "${KESTREL_SIM_LSAN}")

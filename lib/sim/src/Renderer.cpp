@@ -136,6 +136,8 @@ namespace kestrel::sim {
             make_current();
             mjr_freeContext(&context);
             mjv_freeScene(&scene);
+            // release the context from this thread before destroying it, so OSMesa frees its framebuffer
+            OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
             OSMesaDestroyContext(gl);
         }
 

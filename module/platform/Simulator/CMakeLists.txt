@@ -5,3 +5,4 @@ kestrel_add_library(module_platform_Simulator
 target_include_directories(kestrel_module_platform_Simulator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 kestrel_add_test(platform_Simulator SOURCES tests/Simulator_test.cpp DEPS kestrel::module_platform_Simulator)
 kestrel_add_test(platform_Lockstep SOURCES tests/Lockstep_test.cpp DEPS kestrel::module_platform_Simulator)
+set_tests_properties(platform_Simulator PROPERTIES ENVIRONMENT "${KESTREL_SIM_LSAN}")
