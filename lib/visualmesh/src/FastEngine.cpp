@@ -12,6 +12,8 @@
 #include <thread>
 #include <vector>
 
+#include <time.h>
+
 #include "EngineInput.hpp"
 #include "FastKernels.hpp"
 #include "kestrel/visualmesh/ReferenceEngine.hpp"
@@ -46,6 +48,13 @@ namespace kestrel::visualmesh {
 
     namespace {
 
+        // CPU time of the calling thread (s)
+        double thread_cpu_seconds() {
+            timespec t{};
+            clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+            return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+        }
+
         using detail::LayerCall;
         using detail::PackedLayer;
         using LayerKernel = void (*)(const LayerCall&);
@@ -63,14 +72,14 @@ namespace kestrel::visualmesh {
             AlignedBuffer()                                = default;
             AlignedBuffer(const AlignedBuffer&)            = delete;
             AlignedBuffer& operator=(const AlignedBuffer&) = delete;
-            ~AlignedBuffer() { ::operator delete(data_, std::align_val_t{64}); }
+            ~AlignedBuffer() { ::operator delete (data_, std::align_val_t{64}); }
 
             float* reserve(std::size_t count) {
                 if (count > capacity_) {
-                    ::operator delete(data_, std::align_val_t{64});
+                    ::operator delete (data_, std::align_val_t{64});
                     data_                   = nullptr;
                     const std::size_t bytes = (count * sizeof(float) + 63) / 64 * 64;
-                    data_                   = static_cast<float*>(::operator new(bytes, std::align_val_t{64}));
+                    data_                   = static_cast<float*>(::operator new (bytes, std::align_val_t{64}));
                     capacity_               = bytes / sizeof(float);
                 }
                 return data_;
@@ -81,6 +90,12 @@ namespace kestrel::visualmesh {
             float* data_          = nullptr;
             std::size_t capacity_ = 0;
         };
+
+        void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+            __builtin_ia32_pause();
+#endif
+        }
 
         // a barrier that spins briefly and then yields; frames are short and a sleeping wait would cost more
         class SpinBarrier {
@@ -97,6 +112,8 @@ namespace kestrel::visualmesh {
                 for (int spin = 0; generation_.load(std::memory_order_acquire) == generation; ++spin) {
                     if (spin > 4000) {
                         std::this_thread::yield();
+                    } else {
+                        cpu_relax();
                     }
                 }
             }
@@ -172,10 +189,12 @@ namespace kestrel::visualmesh {
         std::vector<std::thread> workers;
         std::mutex mutex;
         std::condition_variable wake;
-        uint64_t frame = 0;
-        bool stopping  = false;
+        uint64_t frame = 0;                     // guarded by mutex
+        std::atomic<uint64_t> frame_posted{0};  // the same counter, readable without the lock
+        bool stopping = false;
         SpinBarrier barrier;
         std::chrono::steady_clock::time_point sampled_at;
+        double sampled_at_cpu = 0.0;
 
         Impl(const Model& m, const FastEngineOptions& options)
             : model(m), isa(options.isa.value_or(best_isa())), thread_count(options.threads), barrier(options.threads) {
@@ -217,6 +236,10 @@ namespace kestrel::visualmesh {
             for (const Layer& layer : model.layers) {
                 const auto up = static_cast<std::size_t>(round_up(layer.units, 8));
                 total += (static_cast<std::size_t>(layer.rows(slots)) + 1) * up;
+                if (up == 8) {
+                    const std::size_t sources = layer.gather ? 1 + slots : 1;
+                    total += sources * static_cast<std::size_t>((layer.inputs + 1) / 2) * 16;
+                }
             }
             float* out = packed.reserve(total);
             std::fill(out, out + total, 0.0F);
@@ -239,6 +262,28 @@ namespace kestrel::visualmesh {
                 std::copy(layer.biases.begin(), layer.biases.end(), out);
                 p.biases = out;
                 out += p.padded_units;
+                // 8-wide layers also get channel pairs interleaved: lane 2u holds W[2k][u], lane 2u + 1 W[2k + 1][u]
+                // (zero past the last channel), for the AVX-512 kernel that broadcasts two channels at once
+                if (p.padded_units == 8) {
+                    const int32_t pairs = (layer.inputs + 1) / 2;
+                    p.pair_weights      = out;
+                    for (int32_t src = 0; src < p.sources; ++src) {
+                        for (int32_t k = 0; k < pairs; ++k) {
+                            for (int32_t half = 0; half < 2; ++half) {
+                                const int32_t ch = 2 * k + half;
+                                if (ch >= layer.inputs) {
+                                    continue;
+                                }
+                                const std::size_t row = static_cast<std::size_t>(src) * layer.inputs + ch;
+                                for (int32_t u = 0; u < layer.units; ++u) {
+                                    out[(static_cast<std::size_t>(src) * pairs + k) * 16 + 2 * u + half] =
+                                        layer.weights[row * layer.units + u];
+                                }
+                            }
+                        }
+                    }
+                    out += static_cast<std::size_t>(p.sources) * pairs * 16;
+                }
                 layers.push_back(p);
                 strides.push_back(p.padded_units);
             }
@@ -247,6 +292,10 @@ namespace kestrel::visualmesh {
         void worker(int t) {
             uint64_t seen = 0;
             for (;;) {
+                // frames often come back to back: look for the next one briefly before sleeping
+                for (int spin = 0; spin < 20000 && frame_posted.load(std::memory_order_acquire) == seen; ++spin) {
+                    cpu_relax();
+                }
                 {
                     std::unique_lock lock(mutex);
                     wake.wait(lock, [&] { return stopping || frame != seen; });
@@ -270,11 +319,16 @@ namespace kestrel::visualmesh {
             const auto [begin, end] = block(t);
             // sample the image for this block; -1 for the null node
             detail::sample_inputs(*image, *points, begin, end, features[0].data(), INPUT_STRIDE);
+            // the padding float of each input row is read (times a zero weight) by two-channel loads: keep it 0
+            for (int32_t i = begin; i < end; ++i) {
+                features[0].data()[static_cast<std::size_t>(i) * INPUT_STRIDE + 3] = 0.0F;
+            }
             if (thread_count > 1) {
                 barrier.arrive_and_wait();
             }
             if (t == 0) {
-                sampled_at = std::chrono::steady_clock::now();
+                sampled_at     = std::chrono::steady_clock::now();
+                sampled_at_cpu = thread_cpu_seconds();
             }
             // layers, ping-ponging between the two feature buffers
             for (std::size_t l = 0; l < layers.size(); ++l) {
@@ -309,10 +363,11 @@ namespace kestrel::visualmesh {
 
         std::span<const float> run(const OnScreen& p, const ImageView& im) {
             detail::check_frame("FastEngine", model, p, im);
-            const auto start = std::chrono::steady_clock::now();
-            points           = &p;
-            image            = &im;
-            rows_total       = p.size() + 1;
+            const auto start       = std::chrono::steady_clock::now();
+            const double start_cpu = thread_cpu_seconds();
+            points                 = &p;
+            image                  = &im;
+            rows_total             = p.size() + 1;
             // buffers grow to the largest frame seen and stay
             const int32_t widest = *std::max_element(strides.begin(), strides.end());
             const auto rows      = static_cast<std::size_t>(round_up(rows_total, ALIGN_FLOATS));
@@ -323,14 +378,18 @@ namespace kestrel::visualmesh {
                 {
                     const std::lock_guard lock(mutex);
                     ++frame;
+                    frame_posted.store(frame, std::memory_order_release);
                 }
                 wake.notify_all();
             }
             work(0);
-            const auto done = std::chrono::steady_clock::now();
-            timing.sample   = std::chrono::duration<double>(sampled_at - start).count();
-            timing.layers   = std::chrono::duration<double>(done - sampled_at).count();
-            timing.total    = std::chrono::duration<double>(done - start).count();
+            const auto done       = std::chrono::steady_clock::now();
+            timing.sample         = std::chrono::duration<double>(sampled_at - start).count();
+            timing.layers         = std::chrono::duration<double>(done - sampled_at).count();
+            timing.total          = std::chrono::duration<double>(done - start).count();
+            const double done_cpu = thread_cpu_seconds();
+            timing.sample_cpu     = sampled_at_cpu - start_cpu;
+            timing.layers_cpu     = done_cpu - sampled_at_cpu;
             return {scores.data(), scores.size()};
         }
     };

@@ -27,7 +27,12 @@ namespace kestrel::visualmesh::detail {
         }
         switch (up / Y8::WIDTH) {
             case 1:
-                run_range<Y8, 1, 16>(c);
+                // 16 useful lanes per FMA from interleaved channel pairs
+                if (c.layer->pair_weights != nullptr) {
+                    run_channel_pairs<16>(c);
+                } else {
+                    run_range<Y8, 1, 16>(c);
+                }
                 break;
             case 3:
                 run_range<Y8, 3, 6>(c);

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <limits>
 
 #include <immintrin.h>
@@ -111,11 +112,14 @@ namespace kestrel::visualmesh::detail {
             return V::mul(p, V::pow2(n));
         }
 
-        // the activations of one point's NV output vectors, then the store
-        template <class V, int NV>
-        void activate_store(const PackedLayer& L, typename V::type (&acc)[NV], float* out) {
+        // the activations of one point's NV output vectors, then the store; the activation is a template argument so
+        // the choice is made once per layer call, not once per point
+        template <class V, int NV, Activation A>
+        inline __attribute__((always_inline)) void activate_store(const PackedLayer& L,
+                                                                  typename V::type (&acc)[NV],
+                                                                  float* out) {
             using T = typename V::type;
-            switch (L.activation) {
+            switch (A) {
                 case Activation::IDENTITY:
                     break;
                 case Activation::RELU:
@@ -171,8 +175,8 @@ namespace kestrel::visualmesh::detail {
             }
         }
 
-        template <class V, int NV, int P>
-        void tile(const LayerCall& c, int32_t p0) {
+        template <class V, int NV, int P, Activation A>
+        inline __attribute__((always_inline)) void tile(const LayerCall& c, int32_t p0) {
             using T              = typename V::type;
             const PackedLayer& L = *c.layer;
             const int32_t C      = L.inputs;
@@ -207,18 +211,131 @@ namespace kestrel::visualmesh::detail {
                 }
             }
             for (int p = 0; p < P; ++p) {
-                activate_store<V, NV>(L, acc[p], c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
+                activate_store<V, NV, A>(L, acc[p], c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
+            }
+        }
+
+#ifdef __AVX512F__
+        // 8-wide layers, one point per zmm: two adjacent input channels are broadcast as one 64-bit pair, so even
+        // lanes carry channel 2k and odd lanes channel 2k + 1 against weights interleaved the same way; the two
+        // partial sums of each unit are added once per point at the end. Every FMA does 16 useful lanes with a
+        // plain broadcast load and no shuffle.
+        template <int P, Activation A>
+        inline __attribute__((always_inline)) void tile_channel_pairs(const LayerCall& c, int32_t p0) {
+            const PackedLayer& L = *c.layer;
+            const int32_t pairs  = (L.inputs + 1) / 2;
+            __m512 acc[P];
+            for (int p = 0; p < P; ++p) {
+                acc[p] = _mm512_setzero_ps();
+            }
+            for (int32_t s = 0; s < L.sources; ++s) {
+                const float* rows[P];
+                for (int p = 0; p < P; ++p) {
+                    const int32_t idx =
+                        s == 0 ? p0 + p : c.neighbours[static_cast<std::size_t>(p0 + p) * c.slots + (s - 1)];
+                    rows[p] = c.in + static_cast<std::size_t>(idx) * c.in_stride;
+                }
+                const float* w = L.pair_weights + static_cast<std::size_t>(s) * pairs * 16;
+                for (int32_t k = 0; k < pairs; ++k) {
+                    const __m512 wv = _mm512_loadu_ps(w + static_cast<std::size_t>(k) * 16);
+                    for (int p = 0; p < P; ++p) {
+                        double two;
+                        std::memcpy(&two, rows[p] + 2 * k, sizeof(two));
+                        acc[p] = _mm512_fmadd_ps(_mm512_castpd_ps(_mm512_set1_pd(two)), wv, acc[p]);
+                    }
+                }
+            }
+            // fold the odd lanes onto the even ones and gather the even lanes into 8 units per point; two points
+            // share one vector for the activation (their output rows are adjacent), a lone point uses 8 lanes
+            const __m512 folded_bias = _mm512_broadcast_f32x8(_mm256_loadu_ps(L.biases));
+            int p                    = 0;
+            if (c.out_stride == 8 && A != Activation::SOFTMAX) {
+                const __m512i evens = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+                for (; p + 1 < P; p += 2) {
+                    const __m512 a = _mm512_add_ps(acc[p], _mm512_permute_ps(acc[p], 0xB1));
+                    const __m512 b = _mm512_add_ps(acc[p + 1], _mm512_permute_ps(acc[p + 1], 0xB1));
+                    __m512 both[1] = {_mm512_add_ps(_mm512_permutex2var_ps(a, evens, b), folded_bias)};
+                    activate_store<Z16, 1, A>(L, both, c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
+                }
+            }
+            const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 0, 0, 0, 0, 0, 0, 0, 0);
+            const __m256 bias  = _mm256_loadu_ps(L.biases);
+            for (; p < P; ++p) {
+                const __m512 folded = _mm512_add_ps(acc[p], _mm512_permute_ps(acc[p], 0xB1));
+                __m256 units[1] = {_mm256_add_ps(_mm512_castps512_ps256(_mm512_permutexvar_ps(even, folded)), bias)};
+                activate_store<Y8, 1, A>(L, units, c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
+            }
+        }
+
+        template <int P, Activation A>
+        void run_channel_pairs_with(const LayerCall& c) {
+            int32_t p = c.begin;
+            for (; p + P <= c.end; p += P) {
+                tile_channel_pairs<P, A>(c, p);
+            }
+            for (; p < c.end; ++p) {
+                tile_channel_pairs<1, A>(c, p);
+            }
+        }
+
+        template <int P>
+        void run_channel_pairs(const LayerCall& c) {
+            switch (c.layer->activation) {
+                case Activation::IDENTITY:
+                    run_channel_pairs_with<P, Activation::IDENTITY>(c);
+                    break;
+                case Activation::RELU:
+                    run_channel_pairs_with<P, Activation::RELU>(c);
+                    break;
+                case Activation::SELU:
+                    run_channel_pairs_with<P, Activation::SELU>(c);
+                    break;
+                case Activation::TANH:
+                    run_channel_pairs_with<P, Activation::TANH>(c);
+                    break;
+                case Activation::SIGMOID:
+                    run_channel_pairs_with<P, Activation::SIGMOID>(c);
+                    break;
+                case Activation::SOFTMAX:
+                    run_channel_pairs_with<P, Activation::SOFTMAX>(c);
+                    break;
+            }
+        }
+
+#endif
+
+        template <class V, int NV, int P, Activation A>
+        void run_range_with(const LayerCall& c) {
+            int32_t p = c.begin;
+            for (; p + P <= c.end; p += P) {
+                tile<V, NV, P, A>(c, p);
+            }
+            for (; p < c.end; ++p) {
+                tile<V, NV, 1, A>(c, p);
             }
         }
 
         template <class V, int NV, int P>
         void run_range(const LayerCall& c) {
-            int32_t p = c.begin;
-            for (; p + P <= c.end; p += P) {
-                tile<V, NV, P>(c, p);
-            }
-            for (; p < c.end; ++p) {
-                tile<V, NV, 1>(c, p);
+            switch (c.layer->activation) {
+                case Activation::IDENTITY:
+                    run_range_with<V, NV, P, Activation::IDENTITY>(c);
+                    break;
+                case Activation::RELU:
+                    run_range_with<V, NV, P, Activation::RELU>(c);
+                    break;
+                case Activation::SELU:
+                    run_range_with<V, NV, P, Activation::SELU>(c);
+                    break;
+                case Activation::TANH:
+                    run_range_with<V, NV, P, Activation::TANH>(c);
+                    break;
+                case Activation::SIGMOID:
+                    run_range_with<V, NV, P, Activation::SIGMOID>(c);
+                    break;
+                case Activation::SOFTMAX:
+                    run_range_with<V, NV, P, Activation::SOFTMAX>(c);
+                    break;
             }
         }
 
