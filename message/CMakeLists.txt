@@ -1,3 +1,4 @@
 # SPDX-License-Identifier: MIT
-# Message types: plain value types, one header per area (include/kestrel/message/<area>.hpp).
-kestrel_add_library(message INTERFACE PUBLIC Eigen3::Eigen)
+# Message types: plain value types, one header per area (include/kestrel/message/<area>.hpp). Timestamps use the
+# runtime's clock and camera images carry the vision lens model, hence the two public dependencies.
+kestrel_add_library(message INTERFACE PUBLIC Eigen3::Eigen kestrel::framework kestrel::visualmesh_lens)
