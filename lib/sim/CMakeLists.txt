@@ -19,12 +19,11 @@ if(TARGET mujoco::mujoco)
         set_target_properties(mujoco::mujoco PROPERTIES IMPORTED_GLOBAL TRUE)
     endif()
 endif()
-find_package(tinyxml2 REQUIRED)
 
 kestrel_add_library(sim
-    SOURCES src/Urdf.cpp src/RobotSpec.cpp src/Mjcf.cpp src/World.cpp
-    PUBLIC kestrel::field kestrel::visualmesh_lens Eigen3::Eigen
-    PRIVATE mujoco::mujoco tinyxml2::tinyxml2 kestrel::nugus)
+    SOURCES src/RobotSpec.cpp src/Mjcf.cpp src/World.cpp
+    PUBLIC kestrel::field kestrel::visualmesh_lens kestrel::kinematics Eigen3::Eigen
+    PRIVATE mujoco::mujoco kestrel::nugus)
 
 find_library(KESTREL_OSMESA OSMesa REQUIRED)
 find_package(PNG REQUIRED)
@@ -33,7 +32,6 @@ kestrel_add_library(sim_render
     PUBLIC kestrel::sim
     PRIVATE mujoco::mujoco ${KESTREL_OSMESA} PNG::PNG)
 
-kestrel_add_test(sim_urdf SOURCES tests/Urdf_test.cpp DEPS kestrel::sim)
 kestrel_add_test(sim_mjcf SOURCES tests/Mjcf_test.cpp DEPS kestrel::sim mujoco::mujoco)
 kestrel_add_test(sim_world SOURCES tests/World_test.cpp DEPS kestrel::sim)
 kestrel_add_test(sim_renderer SOURCES tests/Renderer_test.cpp DEPS kestrel::sim_render)

@@ -99,11 +99,18 @@ namespace kestrel::kinematics {
         throw ModelError(source_ + ": robot '" + name_ + "' has no link '" + std::string(link_name) + "'");
     }
 
-    int RobotModel::joint_link(std::string_view joint_name) const {
+    std::optional<int> RobotModel::find_joint_link(std::string_view joint_name) const {
         for (std::size_t i = 1; i < links_.size(); ++i) {
             if (links_[i].joint_name == joint_name) {
                 return static_cast<int>(i);
             }
+        }
+        return std::nullopt;
+    }
+
+    int RobotModel::joint_link(std::string_view joint_name) const {
+        if (auto i = find_joint_link(joint_name)) {
+            return *i;
         }
         throw ModelError(source_ + ": robot '" + name_ + "' has no joint '" + std::string(joint_name) + "'");
     }

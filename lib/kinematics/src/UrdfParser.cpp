@@ -151,6 +151,35 @@ namespace kestrel::kinematics {
             link.inertia = R * I * R.transpose();
         }
 
+        void read_collisions(const std::string& source, const tinyxml2::XMLElement* le, Link& link) {
+            // boxes are what the simulator collides with; the other URDF shapes are skipped, an empty one is an error
+            for (const auto* ce = le->FirstChildElement("collision"); ce != nullptr;
+                 ce             = ce->NextSiblingElement("collision")) {
+                const std::string owner = "link '" + link.name + "' <collision>";
+                const auto* geometry    = ce->FirstChildElement("geometry");
+                if (geometry == nullptr || geometry->FirstChildElement() == nullptr) {
+                    throw ModelError(where(source, ce, owner + ": missing <geometry> with a shape"));
+                }
+                const auto* box = geometry->FirstChildElement("box");
+                if (box == nullptr) {
+                    continue;
+                }
+                const std::string bname = owner + " <box>";
+                if (box->Attribute("size") == nullptr) {
+                    throw ModelError(where(source, box, bname + ": missing attribute 'size'"));
+                }
+                CollisionBox b;
+                read_origin(source, ce, owner, b.Rlb, b.rBLl);
+                b.size = vector_attribute(source, box, bname, "size", Eigen::Vector3d::Zero());
+                if ((b.size.array() < 0.0).any()) {
+                    std::ostringstream msg;
+                    msg << bname << ": expected edge lengths >= 0 m, got size '" << box->Attribute("size") << "'";
+                    throw ModelError(where(source, box, msg.str()));
+                }
+                link.collision_boxes.push_back(b);
+            }
+        }
+
         struct JointRecord {
             const tinyxml2::XMLElement* element;
             std::string name;
@@ -188,6 +217,7 @@ namespace kestrel::kinematics {
             Link link;
             link.name = ln;
             read_inertial(source, le, link);
+            read_collisions(source, le, link);
             link_ids[ln] = static_cast<int>(raw_links.size());
             raw_links.push_back(std::move(link));
             link_elements.push_back(le);
@@ -344,7 +374,7 @@ namespace kestrel::kinematics {
     RobotModel parse_urdf_file(const std::filesystem::path& path) {
         std::ifstream in(path, std::ios::binary);
         if (!in) {
-            throw ModelError(path.string() + ": cannot open URDF file");
+            throw ModelError(path.string() + ": cannot open URDF file (does it exist?)");
         }
         std::ostringstream text;
         text << in.rdbuf();

@@ -23,6 +23,10 @@ namespace kestrel::kinematics {
             EXPECT_EQ(m.find_link("nose"), std::nullopt);
             EXPECT_THROW(m.link_index("nose"), ModelError);
             EXPECT_THROW(m.q_index("left_foot_base"), ModelError);  // fixed joint
+            EXPECT_EQ(m.find_joint_link("left_knee_pitch"), m.joint_link("left_knee_pitch"));
+            EXPECT_EQ(m.link(m.joint_link("left_knee_pitch")).joint_name, "left_knee_pitch");
+            EXPECT_EQ(m.find_joint_link("nose_joint"), std::nullopt);
+            EXPECT_THROW(m.joint_link("nose_joint"), ModelError);
             EXPECT_TRUE(m.is_ancestor(0, m.link_index("left_foot_base")));
             EXPECT_FALSE(m.is_ancestor(m.link_index("left_hip_yaw"), m.link_index("right_foot_base")));
             // dof chain of the left ankle roll goes back to the left hip yaw

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "kestrel/kinematics/UrdfParser.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -106,6 +110,38 @@ namespace kestrel::kinematics {
             EXPECT_TRUE(std::isinf(m.link(1).limits.upper));
         }
 
+        TEST(UrdfParser, InertiaIsRotatedIntoLinkAxes) {
+            // the inertial frame's y is the link's x after a quarter turn about z
+            const RobotModel m = parse_urdf_string(R"(<robot name="r"><link name="a"><inertial>
+  <origin xyz="0.1 0 0" rpy="0 0 1.5707963267948966"/><mass value="2"/>
+  <inertia ixx="1" iyy="2" izz="3" ixy="0" ixz="0" iyz="0"/></inertial></link></robot>)");
+            const Link& a      = m.link(0);
+            EXPECT_DOUBLE_EQ(a.mass, 2.0);
+            EXPECT_NEAR(a.inertia(0, 0), 2.0, 1e-12);
+            EXPECT_NEAR(a.inertia(1, 1), 1.0, 1e-12);
+            EXPECT_NEAR(a.inertia(2, 2), 3.0, 1e-12);
+            EXPECT_NEAR(a.rCLl.x(), 0.1, 1e-12);
+        }
+
+        TEST(UrdfParser, ReadsCollisionBoxesAndSkipsOtherShapes) {
+            const RobotModel m = parse_urdf_string(R"(<robot name="r"><link name="a">
+  <collision><origin xyz="0.1 0.2 0.3" rpy="0 0 1.5707963267948966"/><geometry><box size="0.4 0.5 0.6"/></geometry></collision>
+  <collision><geometry><cylinder radius="0.1" length="0.2"/></geometry></collision>
+  <collision><geometry><sphere radius="0.1"/></geometry></collision>
+  <collision><geometry><mesh filename="package://r/a.stl"/></geometry></collision>
+  <collision><geometry><box size="0 0 0"/></geometry></collision>
+  <visual><geometry><box size="9 9 9"/></geometry></visual>
+</link></robot>)");
+            const Link& a      = m.link(0);
+            ASSERT_EQ(a.collision_boxes.size(), 2U);  // the two boxes in file order; visuals are not collisions
+            const CollisionBox& b = a.collision_boxes[0];
+            EXPECT_EQ(b.rBLl, Eigen::Vector3d(0.1, 0.2, 0.3));
+            EXPECT_EQ(b.size, Eigen::Vector3d(0.4, 0.5, 0.6));
+            EXPECT_TRUE((b.Rlb * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), 1e-15));
+            EXPECT_EQ(a.collision_boxes[1].size, Eigen::Vector3d::Zero());  // placeholder boxes are kept
+            EXPECT_TRUE(a.collision_boxes[1].Rlb.isIdentity(0.0));          // no <origin>: the link frame
+        }
+
         TEST(UrdfParser, ErrorsNameTheElement) {
             // each malformed input gives an error naming the file, the element and what was expected
             const std::string head = R"(<robot name="bad"><link name="a"/><link name="b"/>)";
@@ -155,6 +191,28 @@ namespace kestrel::kinematics {
             EXPECT_THAT(error_of(R"(<robot name="bad"><link name="a"/><link name="a"/></robot>)"),
                         HasSubstr("link 'a' is defined twice"));
             EXPECT_THAT(error_of("<robot name='bad'><link name='a'></robot>"), HasSubstr("not well-formed XML"));
+            EXPECT_THAT(error_of(R"(<robot name="bad"><link name="a">
+  <collision><geometry><box size="0.1 -0.2 0.3"/></geometry></collision></link></robot>)"),
+                        AllOf(HasSubstr("test.urdf:2"),
+                              HasSubstr("link 'a' <collision> <box>"),
+                              HasSubstr("expected edge lengths >= 0 m, got size '0.1 -0.2 0.3'")));
+            EXPECT_THAT(error_of(R"(<robot name="bad"><link name="a">
+  <collision><geometry><box/></geometry></collision></link></robot>)"),
+                        AllOf(HasSubstr("test.urdf:2"), HasSubstr("<box>: missing attribute 'size'")));
+            EXPECT_THAT(
+                error_of(R"(<robot name="bad"><link name="a">
+  <collision><geometry><box size="0.1 0.2"/></geometry></collision></link></robot>)"),
+                AllOf(HasSubstr("link 'a' <collision> <box> attribute 'size'"), HasSubstr("expected 3 numbers")));
+            EXPECT_THAT(error_of(R"(<robot name="bad"><link name="a">
+  <collision><origin xyz="0 0 z"/><geometry><box size="1 1 1"/></geometry></collision></link></robot>)"),
+                        HasSubstr("link 'a' <collision> <origin> attribute 'xyz'"));
+            EXPECT_THAT(
+                error_of(R"(<robot name="bad"><link name="a">
+  <collision><geometry/></collision></link></robot>)"),
+                AllOf(HasSubstr("test.urdf:2"), HasSubstr("link 'a' <collision>: missing <geometry> with a shape")));
+            EXPECT_THAT(error_of(R"(<robot name="bad"><link name="a"/><link name="b"/>
+  <joint name="j" type="fixed"><parent link="a"/><child link="c"/></joint></robot>)"),
+                        AllOf(HasSubstr("test.urdf:2"), HasSubstr("joint 'j': child link 'c' does not exist")));
             EXPECT_THAT(error_of("<model/>"), HasSubstr("expected a <robot> root element"));
             EXPECT_THAT(error_of(R"(<robot name="bad"><link name="a"/><link name="b"/><link name="c"/>
 <joint name="ab" type="fixed"><parent link="a"/><child link="b"/></joint>
@@ -185,6 +243,42 @@ namespace kestrel::kinematics {
             }
         }
 
+        TEST(UrdfParser, ProjectNugusFrames) {
+            // facts the simulator's world builder relies on (robot/nugus/README.md, motion.md §1)
+            const RobotModel m = test::nugus();
+            int revolute = 0, fixed = 0;
+            for (const Link& l : m.links()) {
+                revolute += l.joint_type == JointType::REVOLUTE ? 1 : 0;
+                fixed += l.parent >= 0 && l.joint_type == JointType::FIXED ? 1 : 0;
+            }
+            EXPECT_EQ(revolute, 20);
+            EXPECT_EQ(fixed, 5);  // two soles, two cameras, the imu frame
+            EXPECT_NEAR(m.link(m.joint_link("left_hip_yaw")).rJPp.y(), 0.055, 1e-12);
+            const Link& sole = m.link(m.link_index("left_foot_base"));
+            EXPECT_EQ(sole.joint_type, JointType::FIXED);
+            EXPECT_EQ(m.link(sole.parent).name, "left_foot");
+            EXPECT_TRUE(m.find_link("imu").has_value());
+            // one box per foot, 0.057 x 0.132 x 0.216 m, whose face on the sole side lies in the sole plane z = 0
+            for (const char* side : {"left", "right"}) {
+                const Link& foot = m.link(m.link_index(std::string(side) + "_foot"));
+                ASSERT_EQ(foot.collision_boxes.size(), 1U) << side;
+                const CollisionBox& box = foot.collision_boxes[0];
+                EXPECT_NEAR(box.size.x(), 0.057, 1e-3);
+                EXPECT_NEAR(box.size.y(), 0.132, 1e-3);
+                EXPECT_NEAR(box.size.z(), 0.216, 1e-3);
+                const Link& foot_sole = m.link(m.link_index(std::string(side) + "_foot_base"));
+                double lowest         = std::numeric_limits<double>::infinity();
+                for (int c = 0; c < 8; ++c) {
+                    const Eigen::Vector3d sign((c & 1) ? 1 : -1, (c & 2) ? 1 : -1, (c & 4) ? 1 : -1);
+                    const Eigen::Vector3d rCLl = box.rBLl + box.Rlb * (0.5 * box.size.cwiseProduct(sign));
+                    lowest = std::min(lowest, (foot_sole.Rpj.transpose() * (rCLl - foot_sole.rJPp)).z());
+                }
+                EXPECT_NEAR(lowest, 0.0, 1e-5) << side;
+            }
+            // every revolute joint of robot/nugus has both limits (lib/sim used to read them separately)
+            EXPECT_TRUE(std::isfinite(m.link(m.joint_link("right_ankle_pitch")).limits.lower));
+        }
+
         TEST(UrdfParser, ReferenceUrdfs) {
             if (!test::shared_available()) {
                 GTEST_SKIP() << "../shared/reference/nugus is absent: reference URDF check skipped";
@@ -195,12 +289,20 @@ namespace kestrel::kinematics {
             EXPECT_EQ(nugus.n_links(), 25);
             EXPECT_EQ(nugus.n_q(), 20);
             EXPECT_NEAR(nugus.total_mass(), 6.681, 5e-4);
+            std::size_t boxes = 0;
+            for (const Link& l : nugus.links()) {
+                boxes += l.collision_boxes.size();
+            }
+            EXPECT_EQ(boxes, 25U);  // every collision of the export is a box
             // the export leaves right_ankle_pitch without bounds
             EXPECT_TRUE(std::isinf(nugus.link(nugus.joint_link("right_ankle_pitch")).limits.lower));
             const RobotModel kuka = parse_urdf_file(dir / "kuka.urdf");
             EXPECT_EQ(kuka.name(), "kuka_lwr");
             EXPECT_EQ(kuka.n_q(), 7);
             EXPECT_EQ(kuka.link(kuka.joint_link("kuka_arm_1_joint")).axis_code, 4);  // -y
+            for (const Link& l : kuka.links()) {
+                EXPECT_TRUE(l.collision_boxes.empty()) << l.name;  // its collisions are meshes, which are skipped
+            }
         }
 
     }  // namespace

@@ -72,7 +72,10 @@ namespace kestrel::sim {
                 return nullptr;
             }
 
-            void link(const UrdfLink& l, int depth) {
+            const kinematics::RobotModel& model() const { return *spec.model; }
+
+            void link(int index, int depth) {
+                const kinematics::Link& l = model().link(index);
                 const std::string indent(static_cast<std::size_t>(depth * 2), ' ');
 
                 // mass properties; the URDF's massless frames (soles, cameras) get none
@@ -85,17 +88,17 @@ namespace kestrel::sim {
 
                 // collision boxes, which are also what is drawn; the torso and head carry the team colour
                 const bool foot       = l.name == spec.foot_links[0] || l.name == spec.foot_links[1];
-                const bool team_part  = l.name == spec.urdf.root || l.name.find("head") != std::string::npos;
+                const bool team_part  = index == 0 || l.name.find("head") != std::string::npos;
                 const char* team_rgba = placement.team == Team::RED ? "0.85 0.15 0.15 1" : "0.15 0.3 0.9 1";
                 int box_index         = 0;
-                for (const auto& b : l.boxes) {
+                for (const auto& b : l.collision_boxes) {
                     if (b.size.minCoeff() < 1e-3) {
                         continue;  // placeholder boxes of massless frames
                     }
                     xml << indent << "<geom name=\"" << name(l.name) << "_box" << box_index++
-                        << "\" type=\"box\" size=\"" << vec(b.size / 2.0) << "\" pos=\"" << vec(b.Hlb.translation())
-                        << "\" quat=\"" << quat(b.Hlb.linear()) << "\" contype=\"" << contype() << "\" conaffinity=\""
-                        << conaffinity() << "\" condim=\"3\" friction=\"" << (foot ? spec.foot_friction : 0.8)
+                        << "\" type=\"box\" size=\"" << vec(b.size / 2.0) << "\" pos=\"" << vec(b.rBLl) << "\" quat=\""
+                        << quat(b.Rlb) << "\" contype=\"" << contype() << "\" conaffinity=\"" << conaffinity()
+                        << "\" condim=\"3\" friction=\"" << (foot ? spec.foot_friction : 0.8)
                         << " 0.005 0.0001\" rgba=\"" << (team_part ? team_rgba : "0.25 0.25 0.27 1") << "\"/>\n";
                 }
 
@@ -105,7 +108,7 @@ namespace kestrel::sim {
                 }
                 for (int side = 0; side < 2; ++side) {
                     if (l.name == spec.foot_links[side]) {
-                        foot_sites(l, side, indent);
+                        foot_sites(index, side, indent);
                     }
                 }
 
@@ -118,57 +121,64 @@ namespace kestrel::sim {
                 }
 
                 // children, each in the frame of its joint
-                for (const auto& j : spec.urdf.joints) {
-                    if (j.parent != l.name) {
-                        continue;
-                    }
-                    const UrdfLink* child = spec.urdf.link(j.child);
-                    xml << indent << "<body name=\"" << name(child->name) << "\" pos=\"" << vec(j.Hpc.translation())
-                        << "\" quat=\"" << quat(j.Hpc.linear()) << "\">\n";
-                    if (j.type != UrdfJointType::FIXED) {
-                        xml << indent << "  <joint name=\"" << name(j.name) << "\" type=\"hinge\" axis=\""
-                            << vec(j.axis) << "\"";
-                        if (const ServoSpec* s = servo(j.name)) {
+                for (const int c : l.children) {
+                    const kinematics::Link& child = model().link(c);  // holds its joint to l
+                    xml << indent << "<body name=\"" << name(child.name) << "\" pos=\"" << vec(child.rJPp)
+                        << "\" quat=\"" << quat(child.Rpj) << "\">\n";
+                    if (child.joint_type != kinematics::JointType::FIXED) {
+                        xml << indent << "  <joint name=\"" << name(child.joint_name) << "\" type=\"hinge\" axis=\""
+                            << vec(child.axis) << "\"";
+                        if (const ServoSpec* s = servo(child.joint_name)) {
                             const auto& p = s->parameters;
                             xml << " range=\"" << s->lower << ' ' << s->upper << "\" armature=\"" << p.armature
                                 << "\" damping=\"" << p.damping << "\" frictionloss=\"" << p.frictionloss << "\"";
-                        } else if (j.type == UrdfJointType::REVOLUTE && j.limited) {
-                            xml << " range=\"" << j.lower << ' ' << j.upper << "\"";
+                        } else if (child.joint_type == kinematics::JointType::REVOLUTE &&
+                                   std::isfinite(child.limits.lower) && std::isfinite(child.limits.upper)) {
+                            xml << " range=\"" << child.limits.lower << ' ' << child.limits.upper << "\"";
                         }
                         xml << "/>\n";
                     }
-                    link(*child, depth + 1);
+                    link(c, depth + 1);
                     xml << indent << "</body>\n";
                 }
             }
 
             // four touch zones at the bottom corners of the foot box, named in the sole frame
-            void foot_sites(const UrdfLink& l, int side, const std::string& indent) {
-                const UrdfJoint* sole_joint = spec.urdf.parent_joint(spec.sole_links[side]);
-                if (sole_joint == nullptr || sole_joint->parent != l.name) {
-                    throw Error(spec.urdf.source + ": sole link '" + spec.sole_links[side] +
+            void foot_sites(int index, int side, const std::string& indent) {
+                const kinematics::Link& l = model().link(index);
+                const auto sole_index     = model().find_link(spec.sole_links[side]);
+                if (!sole_index || model().link(*sole_index).parent != index ||
+                    model().link(*sole_index).joint_type != kinematics::JointType::FIXED) {
+                    throw Error(model().source() + ": sole link '" + spec.sole_links[side] +
                                 "' must be fixed to foot link '" + l.name + "'");
                 }
-                const UrdfBox* box = nullptr;
-                for (const auto& b : l.boxes) {
+                const kinematics::CollisionBox* box = nullptr;
+                for (const auto& b : l.collision_boxes) {
                     if (box == nullptr || b.size.prod() > box->size.prod()) {
                         box = &b;
                     }
                 }
                 if (box == nullptr) {
-                    throw Error(spec.urdf.source + ": foot link '" + l.name + "' has no collision box");
+                    throw Error(model().source() + ": foot link '" + l.name + "' has no collision box");
                 }
                 // corners in the sole frame; the four lowest are the sole's
-                const Eigen::Isometry3d Hsl = sole_joint->Hpc.inverse();
+                const kinematics::Link& sole = model().link(*sole_index);
+                Eigen::Isometry3d Hls        = Eigen::Isometry3d::Identity();
+                Hls.linear()                 = sole.Rpj;
+                Hls.translation()            = sole.rJPp;
+                const Eigen::Isometry3d Hsl  = Hls.inverse();
+                Eigen::Isometry3d Hlb        = Eigen::Isometry3d::Identity();
+                Hlb.linear()                 = box->Rlb;
+                Hlb.translation()            = box->rBLl;
                 std::vector<Eigen::Vector3d> corners;
                 for (int c = 0; c < 8; ++c) {
                     const Eigen::Vector3d sign((c & 1) ? 1 : -1, (c & 2) ? 1 : -1, (c & 4) ? 1 : -1);
-                    corners.push_back(box->Hlb * (0.5 * box->size.cwiseProduct(sign)));
+                    corners.push_back(Hlb * (0.5 * box->size.cwiseProduct(sign)));
                 }
                 std::sort(corners.begin(), corners.end(), [&](const auto& a, const auto& b) {
                     return (Hsl * a).z() < (Hsl * b).z();
                 });
-                const Eigen::Vector3d centre = Hsl * box->Hlb.translation();
+                const Eigen::Vector3d centre = Hsl * box->rBLl;
                 const std::string foot       = side == 0 ? "left_foot_" : "right_foot_";
                 for (int c = 0; c < 4; ++c) {
                     const Eigen::Vector3d rSs = Hsl * corners[static_cast<std::size_t>(c)];
@@ -344,10 +354,23 @@ namespace kestrel::sim {
                     "world.robot.lens: MuJoCo 2.2.2 renders only rectilinear lenses without distortion or "
                     "centre offset");
             }
+            if (world.robot.model == nullptr) {
+                throw Error("world.robot: the robot has no model (was a RobotSpec loaded?)");
+            }
+            const kinematics::RobotModel& robot_model = *world.robot.model;
             for (const auto& s : world.robot.servos) {
-                if (world.robot.urdf.joint(s.joint) == nullptr) {
-                    throw Error(world.robot.urdf.source + ": servo " + s.name + " drives joint '" + s.joint +
+                if (!robot_model.find_joint_link(s.joint)) {
+                    throw Error(robot_model.source() + ": servo " + s.name + " drives joint '" + s.joint +
                                 "', which the robot does not define");
+                }
+            }
+            // MJCF hinges only: a prismatic or floating joint inside the robot has no simulated counterpart
+            for (const auto& l : robot_model.links()) {
+                if (l.joint_type == kinematics::JointType::PRISMATIC ||
+                    l.joint_type == kinematics::JointType::FLOATING) {
+                    throw Error(robot_model.source() + ": joint '" + l.joint_name + "' is " +
+                                (l.joint_type == kinematics::JointType::PRISMATIC ? "prismatic" : "floating") +
+                                "; the simulator builds revolute, continuous and fixed joints only");
                 }
             }
             for (const auto& l : {world.robot.imu_link,
@@ -356,8 +379,8 @@ namespace kestrel::sim {
                                   world.robot.foot_links[1],
                                   world.robot.sole_links[0],
                                   world.robot.sole_links[1]}) {
-                if (world.robot.urdf.link(l) == nullptr) {
-                    throw Error(world.robot.urdf.source + ": link '" + l + "' named by the robot spec is not defined");
+                if (!robot_model.find_link(l)) {
+                    throw Error(robot_model.source() + ": link '" + l + "' named by the robot spec is not defined");
                 }
             }
         }
@@ -414,12 +437,12 @@ namespace kestrel::sim {
         for (int i = 0; i < n; ++i) {
             const auto& p = world.robots[static_cast<std::size_t>(i)];
             RobotWriter robot{world, world.robot, p, i, xml, {}};
-            const UrdfLink* root    = world.robot.urdf.link(world.robot.urdf.root);
+            const std::string& root = world.robot.model->link(0).name;
             const Eigen::Matrix3d R = Eigen::AngleAxisd(p.pose.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-            xml << "    <body name=\"" << robot.name(root->name) << "\" pos=\"" << p.pose.x() << ' ' << p.pose.y()
+            xml << "    <body name=\"" << robot.name(root) << "\" pos=\"" << p.pose.x() << ' ' << p.pose.y()
                 << " 1\" quat=\"" << quat(R) << "\">\n"
                 << "      <freejoint name=\"" << robot.name("root") << "\"/>\n";
-            robot.link(*root, 3);
+            robot.link(0, 3);
             xml << "    </body>\n";
         }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "kestrel/sim/RobotSpec.hpp"
 
+#include "kestrel/kinematics/UrdfParser.hpp"
 #include "kestrel/nugus/Camera.hpp"
 #include "kestrel/nugus/RobotFiles.hpp"
 #include "kestrel/nugus/ServoTable.hpp"
@@ -31,12 +32,18 @@ namespace kestrel::sim {
 
     RobotSpec nugus_robot(const std::filesystem::path& urdf) {
         RobotSpec spec;
-        spec.urdf = load_urdf(urdf);
+        // one URDF reader for the project: lib/kinematics; its errors (file, line, element) become sim errors
+        try {
+            spec.model = std::make_shared<const kinematics::RobotModel>(kinematics::parse_urdf_file(urdf));
+        } catch (const kinematics::ModelError& e) {
+            throw Error(e.what());
+        }
+        const kinematics::RobotModel& model = *spec.model;
 
         // servos in ServoID order with the joint ranges of robot/nugus/servos.yaml
         for (const auto& s : nugus::SERVO_TABLE) {
             const std::string joint(s.joint);
-            if (spec.urdf.joint(joint) == nullptr) {
+            if (!model.find_joint_link(joint)) {
                 throw Error(urdf.string() + ": not a NUgus: servo " + std::string(s.name) + " needs joint '" + joint +
                             "', which the file does not define");
             }
@@ -45,7 +52,7 @@ namespace kestrel::sim {
         spec.encoder_resolution = nugus::ENCODER_RESOLUTION;
 
         // the IMU frame when the file has one (robot/nugus does), else the torso origin, which is the same place
-        spec.imu_link = spec.urdf.link("imu") != nullptr ? "imu" : spec.urdf.root;
+        spec.imu_link = model.find_link("imu") ? "imu" : model.link(0).name;
 
         // the head camera and its default lens (robot/nugus/camera.yaml), as the visualmesh lens vision uses
         spec.camera_link = std::string(nugus::HEAD_CAMERA_FRAME);

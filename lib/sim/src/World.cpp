@@ -87,7 +87,7 @@ namespace kestrel::sim {
         const auto& spec = description_.robot;
         for (const auto& p : description_.robots) {
             RobotIndex r;
-            r.root_body          = id_of(model_, mjOBJ_BODY, p.prefix + spec.urdf.root, "body");
+            r.root_body          = id_of(model_, mjOBJ_BODY, p.prefix + spec.model->link(0).name, "body");
             const int root_joint = id_of(model_, mjOBJ_JOINT, p.prefix + "root", "joint");
             r.root_qpos          = model_->jnt_qposadr[root_joint];
             r.root_dof           = model_->jnt_dofadr[root_joint];

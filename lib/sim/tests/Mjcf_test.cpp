@@ -2,12 +2,14 @@
 #include "kestrel/sim/Mjcf.hpp"
 
 #include <cstring>
+#include <memory>
 #include <regex>
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
 #include "TestRobot.hpp"
+#include "kestrel/kinematics/UrdfParser.hpp"
 #include "kestrel/sim/Error.hpp"
 
 namespace kestrel::sim {
@@ -93,6 +95,33 @@ namespace kestrel::sim {
             } catch (const Error& e) {
                 EXPECT_STREQ(e.what(), "world.robot: the robot has no servos (was a RobotSpec loaded?)");
             }
+        }
+
+        TEST(Mjcf, JointsWithoutAHingeAreRefused) {
+            // the model reads prismatic joints, but a robot body chain in MJCF gets hinges only
+            WorldDescription w;
+            w.robot.model = std::make_shared<const kinematics::RobotModel>(kinematics::parse_urdf_string(
+                R"(<robot name="slider"><link name="torso"/><link name="foot"/><link name="sole"/>
+                <joint name="slide" type="prismatic"><parent link="torso"/><child link="foot"/>
+                <limit lower="0" upper="0.1"/></joint>
+                <joint name="sole_joint" type="fixed"><parent link="foot"/><child link="sole"/></joint></robot>)",
+                "slider.urdf"));
+            w.robot.servos.push_back({"S", "slide", {}, 0.0, 0.1});
+            w.robot.imu_link    = "torso";
+            w.robot.camera_link = "torso";
+            w.robot.foot_links  = {"foot", "foot"};
+            w.robot.sole_links  = {"sole", "sole"};
+            w.robots.push_back({"a_", Team::RED, Eigen::Vector3d::Zero(), {}});
+            try {
+                build_mjcf(w);
+                FAIL() << "a prismatic joint was accepted";
+            } catch (const Error& e) {
+                EXPECT_STREQ(e.what(),
+                             "slider.urdf: joint 'slide' is prismatic; the simulator builds revolute, continuous and "
+                             "fixed joints only");
+            }
+            w.robot.model = nullptr;
+            EXPECT_THROW(build_mjcf(w), Error);
         }
 
         TEST(Mjcf, DuplicatePrefixIsRefused) {

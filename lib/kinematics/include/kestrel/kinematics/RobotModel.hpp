@@ -30,6 +30,13 @@ namespace kestrel::kinematics {
         double velocity = std::numeric_limits<double>::infinity();   ///< rad/s or m/s
     };
 
+    /// A collision box of a link (URDF `<collision>` with `<geometry><box size=.../>`).
+    struct CollisionBox {
+        Eigen::Matrix3d Rlb  = Eigen::Matrix3d::Identity();  ///< box axes in the link frame {l}
+        Eigen::Vector3d rBLl = Eigen::Vector3d::Zero();      ///< (m) box centre in {l}
+        Eigen::Vector3d size = Eigen::Vector3d::Zero();      ///< (m) full edge lengths along the box axes, >= 0
+    };
+
     /// One link of the tree together with the joint that connects it to its parent.
     struct Link {
         std::string name;
@@ -49,6 +56,8 @@ namespace kestrel::kinematics {
         Eigen::Vector3d rCLl    = Eigen::Vector3d::Zero();  ///< centre of mass in the link frame (m)
         Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the centre of mass, link axes (kg m^2)
         int axis_code           = -1;  ///< 0/1/2: axis is +x/+y/+z, 3/4/5: -x/-y/-z, -1: general (fast FK path)
+        /// collision boxes in file order; other collision shapes (cylinder, sphere, mesh) are not read
+        std::vector<CollisionBox> collision_boxes;
     };
 
     /// Error in a robot description: the message names the file and the element.
@@ -83,6 +92,8 @@ namespace kestrel::kinematics {
         int link_index(std::string_view name) const;
         /// Link whose parent joint has this name; throws ModelError when absent.
         int joint_link(std::string_view joint_name) const;
+        /// Link whose parent joint has this name; nullopt when absent.
+        std::optional<int> find_joint_link(std::string_view joint_name) const;
         /// First q index of a joint by name; throws ModelError when absent or when the joint has no coordinate.
         int q_index(std::string_view joint_name) const;
         /// Names of the joints with coordinates, in q order (a floating joint appears once).

@@ -10,11 +10,13 @@
 namespace kestrel::kinematics {
 
     /// Reads a URDF file into a RobotModel. Supports revolute, continuous, prismatic, fixed and floating joints,
-    /// joint origins, axes and limits, and link inertials; visual and collision geometry, transmissions and vendor
-    /// extensions (e.g. `<mujoco>`) are ignored. A `<limit>` without lower/upper leaves the joint unlimited.
+    /// joint origins, axes and limits, link inertials and collision boxes (`<collision>` with `<box>`, in the link
+    /// frame). Collision cylinders, spheres and meshes, visual geometry, transmissions and vendor extensions (e.g.
+    /// `<mujoco>`) are ignored. A `<limit>` without lower/upper leaves the joint unlimited.
     /// Throws ModelError naming the file, line and element on malformed input: missing or duplicate links, a
     /// joint whose parent or child does not exist, a link with two parents, a cycle, more than one root, an
-    /// unknown joint type, a negative mass or an inertia that is not positive semi-definite, an unparsable number.
+    /// unknown joint type, a negative mass or an inertia that is not positive semi-definite, a `<collision>`
+    /// without a shape, a box without a size or with a negative edge, an unparsable number.
     RobotModel parse_urdf_file(const std::filesystem::path& path);
 
     /// Same as parse_urdf_file for URDF text; `source` names it in error messages.

@@ -3,10 +3,11 @@
 
 #include <array>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "kestrel/sim/Urdf.hpp"
+#include "kestrel/kinematics/RobotModel.hpp"
 #include "kestrel/visualmesh/Lens.hpp"
 
 namespace kestrel::sim {
@@ -33,7 +34,9 @@ namespace kestrel::sim {
 
     /// Everything the world builder needs to know about one kind of robot.
     struct RobotSpec {
-        Urdf urdf;                       ///< kinematic tree, masses and collision boxes
+        /// kinematic tree, masses, joint limits and collision boxes (lib/kinematics' URDF model); shared because it
+        /// is immutable and every copy of a world description (World, Simulator, match runner) reads the same one
+        std::shared_ptr<const kinematics::RobotModel> model;
         std::vector<ServoSpec> servos;   ///< servo order = index in servo targets and sensor readings
         std::string imu_link = "torso";  ///< accelerometer and gyro sit at this link's origin, in its axes
         /// links holding the foot collision boxes (left, right); friction and the touch sensors go on them
@@ -52,7 +55,8 @@ namespace kestrel::sim {
     /// per servo model), the encoder resolution, the `imu` frame and the head camera `left_camera` with its
     /// default lens (640 x 480, 90 degree rectilinear, robot/nugus/camera.yaml).
     RobotSpec nugus_robot();
-    /// The same with another URDF file (a variant of the NUgus); sim::Error if it lacks a NUgus joint.
+    /// The same with another URDF file (a variant of the NUgus); sim::Error naming the file if it cannot be read,
+    /// is not a valid URDF (kinematics::parse_urdf_file's message) or lacks a NUgus joint.
     RobotSpec nugus_robot(const std::filesystem::path& urdf);
 
     /// The standing pose of the NUgus in ServoID order (rad): the mjlab stand keyframe with symmetric legs
