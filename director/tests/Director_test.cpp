@@ -1205,5 +1205,405 @@ namespace kestrel::director {
             p.expect({"emitting parent", "A NEW_TASK", "B NEW_TASK", "advancing 100 ms", "B WAIT", "A WAIT"});
         }
 
+        // ---- needs_blocking / needs_joining_removal / needs_watcher_removal
+        // ------------------------------------------
+
+        class NeedsBlockingReactor : public BehaviourReactor {
+        public:
+            NeedsBlockingReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<Complex>, Needs<SimpleTask>>().then([this, &events](const Complex& c) {
+                    events.push_back("emitting tasks from complex: " + c.msg);
+                    emit<Task>(std::make_unique<SimpleTask>(SimpleTask{c.msg}));
+                });
+                on<Provide<SimpleTask>>().then([&events](const SimpleTask& t) { events.push_back(t.msg); });
+            }
+        };
+
+        TEST(DirectorAdapter, needs_blocking) {
+            Plant p;
+            p.install<NeedsBlockingReactor>();
+            p.start();
+            p.step("requesting simple task", [&] { p.root(SimpleTask{"simple task"}, 50); });
+            p.step("requesting low priority complex task", [&] { p.root(Complex{"low priority complex task"}, 1); });
+            p.step("requesting high priority complex task",
+                   [&] { p.root(Complex{"high priority complex task"}, 100); });
+            p.expect({"requesting simple task",
+                      "simple task",
+                      "requesting low priority complex task",
+                      "requesting high priority complex task",
+                      "emitting tasks from complex: high priority complex task",
+                      "high priority complex task"});
+        }
+
+        TEST(DirectorAdapter, needs_joining_removal) {
+            Plant p;
+            p.install<NeedsJoiningReactor>();
+            p.start();
+            p.step("emitting complex task 1", [&] { p.root(ComplexN<1>{}, 50); });
+            p.step("emitting complex task 2", [&] { p.root(ComplexN<2>{}, 40); });
+            p.step("removing complex task 1", [&] { p.remove<ComplexN<1>>(); });
+            p.expect({"emitting complex task 1",
+                      "emitting tasks from complex task 1",
+                      "simple task - complex task 1",
+                      "emitting complex task 2",
+                      "removing complex task 1",
+                      "emitting tasks from complex task 2",
+                      "simple task - complex task 2"});
+        }
+
+        TEST(DirectorAdapter, needs_watcher_removal) {
+            Plant p;
+            p.install<NeedsBlockingReactor>();
+            p.start();
+            p.step("emitting simple task", [&] { p.root(SimpleTask{"root"}, 50); });
+            p.step("emitting blocked complex task", [&] { p.root(Complex{"blocked"}, 10); });
+            p.step("removing blocked complex task", [&] { p.remove<Complex>(); });
+            p.step("removing simple task", [&] { p.remove<SimpleTask>(); });
+            p.expect({"emitting simple task",
+                      "root",
+                      "emitting blocked complex task",
+                      "removing blocked complex task",
+                      "removing simple task"});
+        }
+
+        // ---- watcher_removal family -------------------------------------------------------------------------------
+
+        struct SubSub {
+            std::string msg;
+        };
+        struct Tertiary {};
+        struct SubMsg {
+            std::string msg;
+        };
+
+        template <bool NEEDS>
+        class WatcherReactor : public BehaviourReactor {
+        public:
+            WatcherReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                primary = on<Provide<Primary>, Optional<Trigger<Ping>>>().then([this](const Primary&, RunReason r) {
+                    if (r != RunReason::OTHER_TRIGGER) {
+                        emit<Task>(std::make_unique<SubMsg>(SubMsg{"primary task"}));
+                    }
+                });
+                if constexpr (NEEDS) {
+                    on<Provide<SubMsg>, Needs<SubSub>>().then(
+                        [this](const SubMsg& t) { emit<Task>(std::make_unique<SubSub>(SubSub{t.msg})); });
+                    on<Provide<Secondary>, Needs<SubMsg>>().then(
+                        [this] { emit<Task>(std::make_unique<SubMsg>(SubMsg{"secondary task"})); });
+                    on<Provide<Tertiary>, Needs<SubMsg>>().then(
+                        [this] { emit<Task>(std::make_unique<SubMsg>(SubMsg{"tertiary task"})); });
+                } else {
+                    on<Provide<SubMsg>>().then(
+                        [this](const SubMsg& t) { emit<Task>(std::make_unique<SubSub>(SubSub{t.msg})); });
+                    on<Provide<Secondary>>().then(
+                        [this] { emit<Task>(std::make_unique<SubMsg>(SubMsg{"secondary task"})); });
+                    on<Provide<Tertiary>>().then(
+                        [this] { emit<Task>(std::make_unique<SubMsg>(SubMsg{"tertiary task"})); });
+                }
+                on<Provide<SubSub>>().then([&events](const SubSub& t) { events.push_back(t.msg); });
+            }
+            ReactionHandle primary;
+        };
+
+        TEST(DirectorAdapter, watcher_removal_double) {
+            Plant p;
+            p.install<WatcherReactor<true>>();
+            p.start();
+            p.step("emitting primary task", [&] { p.root(Primary{}, 2); });
+            p.step("emitting secondary task", [&] { p.root(Secondary{}, 1); });
+            p.step("emitting tertiary task", [&] { p.root(Tertiary{}, 0); });
+            p.step("removing primary task", [&] { p.remove<Primary>(); });
+            p.expect({"emitting primary task",
+                      "primary task",
+                      "emitting secondary task",
+                      "emitting tertiary task",
+                      "removing primary task",
+                      "secondary task"});
+        }
+
+        TEST(DirectorAdapter, watcher_removal_double_priority) {
+            Plant p;
+            p.install<WatcherReactor<true>>();
+            p.start();
+            p.step("emitting primary task", [&] { p.root(Primary{}); });
+            p.step("emitting secondary task", [&] { p.root(Secondary{}); });
+            p.step("emitting tertiary task", [&] { p.root(Tertiary{}); });
+            p.step("removing primary task", [&] { p.remove<Primary>(); });
+            p.expect({"emitting primary task",
+                      "primary task",
+                      "emitting secondary task",
+                      "emitting tertiary task",
+                      "removing primary task",
+                      "secondary task"});
+        }
+
+        TEST(DirectorAdapter, double_watcher_removal) {
+            Plant p;
+            p.install<WatcherReactor<false>>();
+            p.start();
+            p.step("emitting primary task", [&] { p.root(Primary{}); });
+            p.step("emitting secondary task", [&] { p.root(Secondary{}); });
+            p.step("emitting tertiary task", [&] { p.root(Tertiary{}); });
+            p.step("removing primary task", [&] { p.remove<Primary>(); });
+            p.expect({"emitting primary task",
+                      "primary task",
+                      "emitting secondary task",
+                      "emitting tertiary task",
+                      "removing primary task",
+                      "secondary task"});
+        }
+
+        TEST(DirectorAdapter, watcher_removal_nullptr) {
+            Plant p;
+            p.install<WatcherReactor<true>>();
+            p.start();
+            p.step("emitting primary task", [&] { p.root(Primary{}, 1); });
+            p.step("emitting secondary task", [&] { p.root(Secondary{}, 0); });
+            p.step("removing primary task", [&] { p.remove<Primary>(); });
+            p.expect({"emitting primary task",
+                      "primary task",
+                      "emitting secondary task",
+                      "removing primary task",
+                      "secondary task"});
+        }
+
+        TEST(DirectorAdapter, watcher_removal_trigger) {
+            Plant p;
+            p.install<WatcherReactor<true>>();
+            p.start();
+            p.step("emitting primary task", [&] { p.root(Primary{}, 1); });
+            p.step("emitting secondary task", [&] { p.root(Secondary{}, 0); });
+            // the Ping re-runs the primary provider, which emits nothing: its subtask goes and the watcher takes over
+            p.step("removing primary task", [&] { p.emit(Ping{}); });
+            p.expect({"emitting primary task",
+                      "primary task",
+                      "emitting secondary task",
+                      "removing primary task",
+                      "secondary task"});
+        }
+
+        // ---- self_intersection / past_self_intersection / use_after_free --------------------------------------------
+
+        struct Dependency {
+            std::string msg;
+        };
+
+        class SelfIntersectionReactor : public BehaviourReactor {
+        public:
+            SelfIntersectionReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<MainTaskT>>().then([this, &events] {
+                    events.push_back("emitting task 1");
+                    emit<Task>(std::make_unique<Simple<1>>(Simple<1>{"1"}), 0, true);
+                    events.push_back("emitting task 2");
+                    emit<Task>(std::make_unique<Simple<2>>(Simple<2>{"2"}), 0, true);
+                });
+                sub<1>(events);
+                sub<2>(events);
+                on<Provide<Dependency>>().then(
+                    [&events](const Dependency& d) { events.push_back("dependency from subtask " + d.msg); });
+            }
+            struct MainTaskT {};
+
+        private:
+            template <int I>
+            void sub(Events& events) {
+                on<Provide<Simple<I>>, Needs<Dependency>>().then([this, &events](const Simple<I>& t) {
+                    events.push_back("subtask " + t.msg + " executed");
+                    emit<Task>(std::make_unique<Dependency>(Dependency{t.msg}));
+                });
+            }
+        };
+
+        TEST(DirectorAdapter, self_intersection) {
+            Plant p;
+            p.install<SelfIntersectionReactor>();
+            p.start();
+            for (int round = 0; round < 2; ++round) {
+                p.step("emitting main task", [&] { p.root(SelfIntersectionReactor::MainTaskT{}); });
+                p.step("removing main task", [&] { p.remove<SelfIntersectionReactor::MainTaskT>(); });
+            }
+            const Events once = {"emitting main task",
+                                 "emitting task 1",
+                                 "emitting task 2",
+                                 "subtask 1 executed",
+                                 "dependency from subtask 1",
+                                 "removing main task"};
+            Events expected   = once;
+            expected.insert(expected.end(), once.begin(), once.end());
+            p.expect(expected);
+        }
+
+        class PastSelfReactor : public BehaviourReactor {
+        public:
+            PastSelfReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<ParentN>>().then([this, &events](const ParentN& t) {
+                    events.push_back("running main task");
+                    if (t.subtask == 1) {
+                        emit<Task>(std::make_unique<Simple<1>>());
+                    } else {
+                        emit<Task>(std::make_unique<Simple<2>>());
+                    }
+                });
+                sub<1>(events);
+                sub<2>(events);
+                on<Provide<Dependency>>().then(
+                    [&events](const Dependency& d) { events.push_back("running common dependency from " + d.msg); });
+            }
+
+        private:
+            template <int I>
+            void sub(Events& events) {
+                on<Provide<Simple<I>>, Needs<Dependency>>().then([this, &events] {
+                    events.push_back("running subtask " + std::to_string(I));
+                    emit<Task>(std::make_unique<Dependency>(Dependency{"subtask " + std::to_string(I)}));
+                });
+            }
+        };
+
+        TEST(DirectorAdapter, past_self_intersection) {
+            Plant p;
+            p.install<PastSelfReactor>();
+            p.start();
+            p.step("requesting main task with subtask 1", [&] { p.root(ParentN{1}); });
+            p.step("requesting main task with subtask 2", [&] { p.root(ParentN{2}); });
+            p.expect({"requesting main task with subtask 1",
+                      "running main task",
+                      "running subtask 1",
+                      "running common dependency from subtask 1",
+                      "requesting main task with subtask 2",
+                      "running main task",
+                      "running subtask 2",
+                      "running common dependency from subtask 2"});
+        }
+
+        class UseAfterFreeReactor : public BehaviourReactor {
+        public:
+            UseAfterFreeReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<TaskA>>().then([this, &events] {
+                    events.push_back("TaskA executed - emitting subtasks");
+                    emit<Task>(std::make_unique<TaskB>(), 10);
+                    emit<Task>(std::make_unique<SimpleTask>(), 20);
+                    emit<Task>(std::make_unique<TaskA>(), 1000, true);  // its own type: can never beat its parent
+                });
+                on<Provide<TaskB>>().then([this, &events] {
+                    events.push_back("TaskB executed");
+                    emit<Task>(std::unique_ptr<TaskB>(nullptr));
+                    emit<Task>(std::unique_ptr<SimpleTask>(nullptr));
+                });
+                on<Provide<SimpleTask>>().then([&events] { events.push_back("TaskC executed"); });
+            }
+        };
+
+        TEST(DirectorAdapter, use_after_free) {
+            Plant p;
+            p.install<UseAfterFreeReactor>();
+            p.start();
+            p.step("Step 1: Starting cascade", [&] { p.root(TaskA{}, 50); });
+            p.step("Step 2: Force cleanup", [&] { p.remove<TaskA>(); });
+            p.expect({"Step 1: Starting cascade",
+                      "TaskA executed - emitting subtasks",
+                      "TaskC executed",
+                      "TaskB executed",
+                      "Step 2: Force cleanup"});
+            EXPECT_TRUE(p.plant.extension<DirectorService>().snapshot().tasks.empty());
+        }
+
+        // ---- done_task / root_done / wait_task_cancel / missing_provider -------------------------------------------
+
+        class DoneReactor : public BehaviourReactor {
+        public:
+            DoneReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<Parent>, Uses<Sub>>().then(
+                    [this, &events](const Parent&, RunReason r, const Uses<Sub>& sub) {
+                        if (r == RunReason::SUBTASK_DONE) {
+                            events.push_back("parent saw subtask done: " + std::to_string(sub.done));
+                            emit<Task>(std::make_unique<Continue>());
+                        } else {
+                            events.push_back("parent emits child");
+                            emit<Task>(std::make_unique<Sub>());
+                        }
+                    });
+                on<Provide<Sub>>().then([this, &events] {
+                    events.push_back("child done");
+                    emit<Task>(std::make_unique<Done>());
+                });
+                on<Stop<Sub>>().then([&events] { events.push_back("child stopped"); });
+                on<Provide<TaskA>>().then([this, &events] {
+                    events.push_back("task executed, done");
+                    emit<Task>(std::make_unique<Done>());
+                });
+                on<Stop<TaskA>>().then([&events] { events.push_back("task stopped"); });
+            }
+        };
+
+        TEST(DirectorAdapter, done_task) {
+            Plant p;
+            p.install<DoneReactor>();
+            p.start();
+            p.step("emitting parent", [&] { p.root(Parent{}); });
+            p.step("removing parent", [&] { p.remove<Parent>(); });
+            p.expect({"emitting parent",
+                      "parent emits child",
+                      "child done",
+                      "parent saw subtask done: 1",
+                      "removing parent",
+                      "child stopped"});
+        }
+
+        TEST(DirectorAdapter, root_done) {
+            Plant p;
+            p.install<DoneReactor>();
+            p.start();
+            p.step("emitting task", [&] { p.root(TaskA{}); });
+            p.step("emitting task again", [&] { p.root(TaskA{}); });
+            p.expect({"emitting task",
+                      "task executed, done",
+                      "task stopped",
+                      "emitting task again",
+                      "task executed, done",
+                      "task stopped"});
+        }
+
+        class WaitCancelReactor : public BehaviourReactor {
+        public:
+            WaitCancelReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<SimpleTask>>().then([this, &events](const SimpleTask& t, RunReason r) {
+                    events.push_back("task " + t.msg + " " + reason(r));
+                    if (t.msg == "wait") {
+                        emit<Task>(std::make_unique<Wait>(Wait{powerplant.clock().now() + 100ms}));
+                    }
+                });
+            }
+        };
+
+        TEST(DirectorAdapter, wait_task_cancel) {
+            Plant p;
+            p.install<WaitCancelReactor>();
+            p.start();
+            p.step("emitting waiting task", [&] { p.root(SimpleTask{"wait"}); });
+            p.step("emitting task without wait", [&] { p.root(SimpleTask{"plain"}); });
+            p.step("advancing 200 ms", [&] { p.plant.advance_by(200ms); });
+            p.expect({"emitting waiting task",
+                      "task wait NEW_TASK",
+                      "emitting task without wait",
+                      "task plain NEW_TASK",
+                      "advancing 200 ms"});
+        }
+
+        TEST(DirectorAdapter, wait_task) {
+            Plant p;
+            p.install<WaitCancelReactor>();
+            p.start();
+            p.step("emitting waiting task", [&] { p.root(SimpleTask{"wait"}); });
+            p.step("advancing 50 ms", [&] { p.plant.advance_by(50ms); });
+            p.step("advancing 50 ms", [&] { p.plant.advance_by(50ms); });
+            // the WAIT run emits a new Wait again (the provider always does for "wait")
+            p.expect({"emitting waiting task",
+                      "task wait NEW_TASK",
+                      "advancing 50 ms",
+                      "advancing 50 ms",
+                      "task wait WAIT"});
+        }
+
     }  // namespace
 }  // namespace kestrel::director
