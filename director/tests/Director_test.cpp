@@ -1605,5 +1605,169 @@ namespace kestrel::director {
                       "task wait WAIT"});
         }
 
+        // ---- simple_task_tree / start_stop / done_reset / uses_state_root / missing_provider -----------------------
+
+        struct TreeA {};
+        struct TreeB {};
+        struct TreeC {};
+
+        class TreeReactor : public BehaviourReactor {
+        public:
+            TreeReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<Parent>>().then([this, &events] {
+                    events.push_back("root");
+                    emit<Task>(std::make_unique<TreeA>());
+                    emit<Task>(std::make_unique<TreeB>());
+                });
+                on<Provide<TreeA>>().then([this, &events] {
+                    events.push_back("a");
+                    emit<Task>(std::make_unique<TreeC>());
+                });
+                on<Provide<TreeB>>().then([&events] { events.push_back("b"); });
+                on<Provide<TreeC>>().then([&events] { events.push_back("c"); });
+            }
+        };
+
+        TEST(DirectorAdapter, simple_task_tree) {
+            Plant p;
+            p.install<TreeReactor>();
+            p.start();
+            p.step("emitting root", [&] { p.root(Parent{}); });
+            p.expect({"emitting root", "root", "a", "b", "c"});
+        }
+
+        class StartStopReactor : public BehaviourReactor {
+        public:
+            StartStopReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<ParentN>>().then([this, &events](const ParentN& t) {
+                    if (t.subtask == 1) {
+                        events.push_back("parent emits child");
+                        emit<Task>(std::make_unique<Sub>());
+                    } else {
+                        events.push_back("parent emits nothing");
+                    }
+                });
+                on<Start<Sub>>().then([&events] { events.push_back("child started"); });
+                on<Provide<Sub>>().then([&events] { events.push_back("child executed"); });
+                on<Stop<Sub>>().then([&events] { events.push_back("child stopped"); });
+            }
+        };
+
+        TEST(DirectorAdapter, start_stop) {
+            Plant p;
+            p.install<StartStopReactor>();
+            p.start();
+            p.step("emitting parent with child", [&] { p.root(ParentN{1}); });
+            p.step("emitting parent without child", [&] { p.root(ParentN{2}); });
+            p.expect({"emitting parent with child",
+                      "parent emits child",
+                      "child started",
+                      "child executed",
+                      "emitting parent without child",
+                      "parent emits nothing",
+                      "child stopped"});
+        }
+
+        class DoneResetReactor : public BehaviourReactor {
+        public:
+            DoneResetReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<Complex>, Uses<SimpleTask>>().then(
+                    [this, &events](const Complex& c, RunReason r, const Uses<SimpleTask>& child) {
+                        events.push_back("parent " + reason(r) + " child done: " + std::to_string(child.done));
+                        if (r == RunReason::SUBTASK_DONE) {
+                            emit<Task>(std::make_unique<Continue>());
+                        } else {
+                            emit<Task>(std::make_unique<SimpleTask>(SimpleTask{c.msg}));
+                        }
+                    });
+                on<Provide<SimpleTask>>().then([this, &events](const SimpleTask& t) {
+                    events.push_back("child " + t.msg);
+                    if (t.msg == "finish") {
+                        emit<Task>(std::make_unique<Done>());
+                    }
+                });
+            }
+        };
+
+        TEST(DirectorAdapter, done_reset) {
+            Plant p;
+            p.install<DoneResetReactor>();
+            p.start();
+            p.step("emitting finishing child", [&] { p.root(Complex{"finish"}); });
+            p.step("emitting running child", [&] { p.root(Complex{"keep going"}); });
+            p.step("emitting parent again", [&] { p.root(Complex{"again"}); });
+            p.expect({"emitting finishing child",
+                      "parent NEW_TASK child done: 0",
+                      "child finish",
+                      "parent SUBTASK_DONE child done: 1",
+                      "emitting running child",
+                      "parent NEW_TASK child done: 1",
+                      "child keep going",
+                      "emitting parent again",
+                      "parent NEW_TASK child done: 0",
+                      "child again"});
+        }
+
+        class UsesRootReactor : public BehaviourReactor {
+        public:
+            UsesRootReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<SimpleTask>>().then(
+                    [&events](const SimpleTask& t) { events.push_back("task executed " + t.msg); });
+                on<Provide<Blocker>>().then(
+                    [this] { emit<Task>(std::make_unique<SimpleTask>(SimpleTask{"from blocker"})); });
+            }
+        };
+
+        TEST(DirectorAdapter, uses_state_root) {
+            Plant p;
+            p.install<UsesRootReactor>();
+            p.start();
+            p.step("emitting blocker", [&] { p.root(Blocker{}, 50); });
+            p.step("emitting root task", [&] { p.root(SimpleTask{"from root"}, 10); });
+            int queued = 0;
+            for (const auto& t : p.plant.extension<DirectorService>().snapshot().tasks) {
+                if (t.requester == "root" && t.type.find("SimpleTask") != std::string::npos) {
+                    EXPECT_EQ(t.status, "queued");
+                    ++queued;
+                }
+            }
+            EXPECT_EQ(queued, 1);
+            p.step("removing blocker", [&] { p.remove<Blocker>(); });
+            p.expect({"emitting blocker",
+                      "task executed from blocker",
+                      "emitting root task",
+                      "removing blocker",
+                      "task executed from root"});
+        }
+
+        class MissingReactor : public BehaviourReactor {
+        public:
+            MissingReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<Parent>>().then([this, &events] {
+                    events.push_back("parent emits missing and present");
+                    emit<Task>(std::make_unique<Missing>(), 0, true);
+                    emit<Task>(std::make_unique<Sub>());
+                });
+                on<Provide<Sub>>().then([&events] { events.push_back("present executed"); });
+                on<Provide<Other>>().then([&events] { events.push_back("other executed"); });
+            }
+        };
+
+        TEST(DirectorAdapter, missing_provider) {
+            Plant p;
+            p.install<MissingReactor>();
+            p.start();
+            p.step("emitting missing root", [&] { p.root(Missing{}); });
+            p.step("emitting parent", [&] { p.root(Parent{}); });
+            p.step("emitting other", [&] { p.root(Other{}); });
+            p.expect({"emitting missing root",
+                      "emitting parent",
+                      "parent emits missing and present",
+                      "present executed",
+                      "emitting other",
+                      "other executed"});
+            EXPECT_TRUE(p.logged("no provider for task type"));
+        }
+
     }  // namespace
 }  // namespace kestrel::director
