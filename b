@@ -15,7 +15,7 @@ PACKAGES=(
     libtinyxml2-dev                                      # URDF parsing
     libgtest-dev libgmock-dev                            # tests
     libbenchmark-dev                                     # benchmarks
-    libmujoco-dev libosmesa6-dev                         # simulation and headless rendering
+    libmujoco-dev libqhull-dev libosmesa6-dev            # simulation (mujoco's CMake target names qhull's headers), headless rendering
     liborocos-kdl-dev liburdfdom-dev                     # independent kinematics peers for tests and benchmarks
     libpng-dev                                           # image files
     ffmpeg                                               # simulator videos
