@@ -15,7 +15,7 @@ PACKAGES=(
     libtinyxml2-dev                                      # URDF parsing
     libgtest-dev libgmock-dev                            # tests
     libbenchmark-dev                                     # benchmarks
-    libmujoco-dev libosmesa6-dev                         # simulation and headless rendering
+    libmujoco-dev libqhull-dev libosmesa6-dev            # simulation (mujoco's CMake target names qhull's headers), headless rendering
     liborocos-kdl-dev liburdfdom-dev                     # independent kinematics peers for tests and benchmarks
     libpng-dev                                           # image files
     ffmpeg                                               # simulator videos
@@ -198,7 +198,7 @@ cmd_format() {
 cmd_lint() {
     configure
     command -v clang-tidy >/dev/null || die "lint: clang-tidy is missing; run ./b setup"
-    git ls-files -- '*.cpp' | grep -v '/tests/\|/bench/' | xargs -r -P "$JOBS" -n 8 clang-tidy -p "build/$PRESET" --quiet
+    git ls-files -- '*.cpp' | grep -v '/tests/\|/bench/' | xargs -r -P "$JOBS" -n 8 clang-tidy -p "build/$PRESET" --quiet --extra-arg=-Wno-unknown-warning-option
 }
 
 cmd_module() {

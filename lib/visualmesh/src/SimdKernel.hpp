@@ -1,0 +1,343 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The SIMD layer microkernel, included by the per-instruction-set translation units (compiled with -mavx2 -mfma or
+// -mavx512*). Everything is in an anonymous namespace so each unit keeps its own copy: no inline function compiled
+// for AVX-512 can be picked by the linker for the AVX2 path.
+//
+// A tile of P points keeps P x NV accumulator vectors; for every gathered source point and input channel it loads
+// one weight row (NV vectors) and, per point, broadcasts the input value into NV fused multiply-adds. The inputs are
+// read straight from the feature rows of the points and their neighbours, so nothing is copied for the gather.
+
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+#include <limits>
+
+#include <immintrin.h>
+
+#include "FastKernels.hpp"
+
+namespace kestrel::visualmesh::detail {
+    namespace {
+
+        // 8 float lanes (AVX2 + FMA; with AVX-512VL the compiler also gets 32 registers)
+        struct Y8 {
+            using type                 = __m256;
+            using mask                 = __m256;
+            static constexpr int WIDTH = 8;
+            static type load(const float* p) { return _mm256_loadu_ps(p); }
+            static void store(float* p, type v) { _mm256_storeu_ps(p, v); }
+            static type set1(float v) { return _mm256_set1_ps(v); }
+            static type fma(type a, type b, type c) { return _mm256_fmadd_ps(a, b, c); }
+            static type add(type a, type b) { return _mm256_add_ps(a, b); }
+            static type sub(type a, type b) { return _mm256_sub_ps(a, b); }
+            static type mul(type a, type b) { return _mm256_mul_ps(a, b); }
+            static type div(type a, type b) { return _mm256_div_ps(a, b); }
+            static type max(type a, type b) { return _mm256_max_ps(a, b); }
+            static type min(type a, type b) { return _mm256_min_ps(a, b); }
+            static type round(type a) { return _mm256_round_ps(a, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC); }
+            static mask gt(type a, type b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
+            static type select(mask m, type a, type b) { return _mm256_blendv_ps(b, a, m); }
+            static mask lanes_below(int limit) {
+                const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+                return _mm256_castsi256_ps(_mm256_cmpgt_epi32(_mm256_set1_epi32(limit), lane));
+            }
+            // 2^n for integral float n in the normal range
+            static type pow2(type n) {
+                const __m256i e = _mm256_add_epi32(_mm256_cvtps_epi32(n), _mm256_set1_epi32(127));
+                return _mm256_castsi256_ps(_mm256_slli_epi32(e, 23));
+            }
+            static float hmax(type v) {
+                __m128 m = _mm_max_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
+                m        = _mm_max_ps(m, _mm_movehl_ps(m, m));
+                m        = _mm_max_ss(m, _mm_shuffle_ps(m, m, 1));
+                return _mm_cvtss_f32(m);
+            }
+            static float hsum(type v) {
+                __m128 s = _mm_add_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
+                s        = _mm_add_ps(s, _mm_movehl_ps(s, s));
+                s        = _mm_add_ss(s, _mm_shuffle_ps(s, s, 1));
+                return _mm_cvtss_f32(s);
+            }
+        };
+
+#ifdef __AVX512F__
+        // 16 float lanes
+        struct Z16 {
+            using type                 = __m512;
+            using mask                 = __mmask16;
+            static constexpr int WIDTH = 16;
+            static type load(const float* p) { return _mm512_loadu_ps(p); }
+            static void store(float* p, type v) { _mm512_storeu_ps(p, v); }
+            static type set1(float v) { return _mm512_set1_ps(v); }
+            static type fma(type a, type b, type c) { return _mm512_fmadd_ps(a, b, c); }
+            static type add(type a, type b) { return _mm512_add_ps(a, b); }
+            static type sub(type a, type b) { return _mm512_sub_ps(a, b); }
+            static type mul(type a, type b) { return _mm512_mul_ps(a, b); }
+            static type div(type a, type b) { return _mm512_div_ps(a, b); }
+            static type max(type a, type b) { return _mm512_max_ps(a, b); }
+            static type min(type a, type b) { return _mm512_min_ps(a, b); }
+            static type round(type a) { return _mm512_roundscale_ps(a, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC); }
+            static mask gt(type a, type b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
+            static type select(mask m, type a, type b) { return _mm512_mask_blend_ps(m, b, a); }
+            static mask lanes_below(int limit) {
+                return limit >= 16 ? static_cast<mask>(0xFFFF) : static_cast<mask>((1U << limit) - 1U);
+            }
+            static type pow2(type n) {
+                const __m512i e = _mm512_add_epi32(_mm512_cvtps_epi32(n), _mm512_set1_epi32(127));
+                return _mm512_castsi512_ps(_mm512_slli_epi32(e, 23));
+            }
+            static float hmax(type v) { return _mm512_reduce_max_ps(v); }
+            static float hsum(type v) { return _mm512_reduce_add_ps(v); }
+        };
+#endif
+
+        // e^x: x = n ln2 + r with |r| <= ln2 / 2, e^r by a degree-7 Taylor polynomial (relative error < 3e-9
+        // before float rounding), then scaled by 2^n; inputs are clamped to the finite float range
+        template <class V>
+        typename V::type vexp(typename V::type x) {
+            x                        = V::min(V::max(x, V::set1(-87.0F)), V::set1(88.0F));
+            const typename V::type n = V::round(V::mul(x, V::set1(1.4426950408889634F)));
+            typename V::type r       = V::fma(n, V::set1(-0.693145751953125F), x);
+            r                        = V::fma(n, V::set1(-1.428606765330187e-06F), r);
+            typename V::type p       = V::set1(1.0F / 5040.0F);
+            p                        = V::fma(p, r, V::set1(1.0F / 720.0F));
+            p                        = V::fma(p, r, V::set1(1.0F / 120.0F));
+            p                        = V::fma(p, r, V::set1(1.0F / 24.0F));
+            p                        = V::fma(p, r, V::set1(1.0F / 6.0F));
+            p                        = V::fma(p, r, V::set1(0.5F));
+            p                        = V::fma(p, r, V::set1(1.0F));
+            p                        = V::fma(p, r, V::set1(1.0F));
+            return V::mul(p, V::pow2(n));
+        }
+
+        // the activations of one point's NV output vectors, then the store; the activation is a template argument so
+        // the choice is made once per layer call, not once per point
+        template <class V, int NV, Activation A>
+        inline __attribute__((always_inline)) void activate_store(const PackedLayer& L,
+                                                                  typename V::type (&acc)[NV],
+                                                                  float* out) {
+            using T = typename V::type;
+            switch (A) {
+                case Activation::IDENTITY:
+                    break;
+                case Activation::RELU:
+                    for (int v = 0; v < NV; ++v) {
+                        acc[v] = V::max(acc[v], V::set1(0.0F));
+                    }
+                    break;
+                case Activation::SELU:
+                    for (int v = 0; v < NV; ++v) {
+                        const T lambda = V::set1(1.0507009873554805F);
+                        const T neg    = V::mul(V::set1(1.0507009873554805F * 1.6732632423543772F),
+                                             V::sub(vexp<V>(V::min(acc[v], V::set1(0.0F))), V::set1(1.0F)));
+                        acc[v]         = V::select(V::gt(acc[v], V::set1(0.0F)), V::mul(lambda, acc[v]), neg);
+                    }
+                    break;
+                case Activation::TANH:
+                    // 1 - 2 / (e^2x + 1)
+                    for (int v = 0; v < NV; ++v) {
+                        const T e = vexp<V>(V::add(acc[v], acc[v]));
+                        acc[v]    = V::sub(V::set1(1.0F), V::div(V::set1(2.0F), V::add(e, V::set1(1.0F))));
+                    }
+                    break;
+                case Activation::SIGMOID:
+                    for (int v = 0; v < NV; ++v) {
+                        const T e = vexp<V>(V::sub(V::set1(0.0F), acc[v]));
+                        acc[v]    = V::div(V::set1(1.0F), V::add(V::set1(1.0F), e));
+                    }
+                    break;
+                case Activation::SOFTMAX: {
+                    // over the real units only: padded lanes are -inf going in and 0 coming out
+                    const T minus_inf = V::set1(-std::numeric_limits<float>::infinity());
+                    float top         = -std::numeric_limits<float>::infinity();
+                    for (int v = 0; v < NV; ++v) {
+                        acc[v] = V::select(V::lanes_below(L.units - v * V::WIDTH), acc[v], minus_inf);
+                        top    = std::max(top, V::hmax(acc[v]));
+                    }
+                    float sum = 0.0F;
+                    for (int v = 0; v < NV; ++v) {
+                        acc[v] = V::select(V::lanes_below(L.units - v * V::WIDTH),
+                                           vexp<V>(V::sub(acc[v], V::set1(top))),
+                                           V::set1(0.0F));
+                        sum += V::hsum(acc[v]);
+                    }
+                    const T scale = V::set1(1.0F / sum);
+                    for (int v = 0; v < NV; ++v) {
+                        acc[v] = V::mul(acc[v], scale);
+                    }
+                    break;
+                }
+            }
+            for (int v = 0; v < NV; ++v) {
+                V::store(out + v * V::WIDTH, acc[v]);
+            }
+        }
+
+        template <class V, int NV, int P, Activation A>
+        inline __attribute__((always_inline)) void tile(const LayerCall& c, int32_t p0) {
+            using T              = typename V::type;
+            const PackedLayer& L = *c.layer;
+            const int32_t C      = L.inputs;
+            const int32_t up     = L.padded_units;
+            T acc[P][NV];
+            for (int v = 0; v < NV; ++v) {
+                const T b = V::load(L.biases + v * V::WIDTH);
+                for (int p = 0; p < P; ++p) {
+                    acc[p][v] = b;
+                }
+            }
+            for (int32_t s = 0; s < L.sources; ++s) {
+                // the rows of this source for every point of the tile: itself, then its neighbours in slot order
+                const float* rows[P];
+                for (int p = 0; p < P; ++p) {
+                    const int32_t idx =
+                        s == 0 ? p0 + p : c.neighbours[static_cast<std::size_t>(p0 + p) * c.slots + (s - 1)];
+                    rows[p] = c.in + static_cast<std::size_t>(idx) * c.in_stride;
+                }
+                const float* w = L.weights + static_cast<std::size_t>(s) * C * up;
+                for (int32_t ch = 0; ch < C; ++ch) {
+                    T wv[NV];
+                    for (int v = 0; v < NV; ++v) {
+                        wv[v] = V::load(w + static_cast<std::size_t>(ch) * up + v * V::WIDTH);
+                    }
+                    for (int p = 0; p < P; ++p) {
+                        const T x = V::set1(rows[p][ch]);
+                        for (int v = 0; v < NV; ++v) {
+                            acc[p][v] = V::fma(x, wv[v], acc[p][v]);
+                        }
+                    }
+                }
+            }
+            for (int p = 0; p < P; ++p) {
+                activate_store<V, NV, A>(L, acc[p], c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
+            }
+        }
+
+#ifdef __AVX512F__
+        // 8-wide layers, one point per zmm: two adjacent input channels are broadcast as one 64-bit pair, so even
+        // lanes carry channel 2k and odd lanes channel 2k + 1 against weights interleaved the same way; the two
+        // partial sums of each unit are added once per point at the end. Every FMA does 16 useful lanes with a
+        // plain broadcast load and no shuffle.
+        template <int P, Activation A>
+        inline __attribute__((always_inline)) void tile_channel_pairs(const LayerCall& c, int32_t p0) {
+            const PackedLayer& L = *c.layer;
+            const int32_t pairs  = (L.inputs + 1) / 2;
+            __m512 acc[P];
+            for (int p = 0; p < P; ++p) {
+                acc[p] = _mm512_setzero_ps();
+            }
+            for (int32_t s = 0; s < L.sources; ++s) {
+                const float* rows[P];
+                for (int p = 0; p < P; ++p) {
+                    const int32_t idx =
+                        s == 0 ? p0 + p : c.neighbours[static_cast<std::size_t>(p0 + p) * c.slots + (s - 1)];
+                    rows[p] = c.in + static_cast<std::size_t>(idx) * c.in_stride;
+                }
+                const float* w = L.pair_weights + static_cast<std::size_t>(s) * pairs * 16;
+                for (int32_t k = 0; k < pairs; ++k) {
+                    const __m512 wv = _mm512_loadu_ps(w + static_cast<std::size_t>(k) * 16);
+                    for (int p = 0; p < P; ++p) {
+                        double two;
+                        std::memcpy(&two, rows[p] + 2 * k, sizeof(two));
+                        acc[p] = _mm512_fmadd_ps(_mm512_castpd_ps(_mm512_set1_pd(two)), wv, acc[p]);
+                    }
+                }
+            }
+            // fold the odd lanes onto the even ones and gather the even lanes into 8 units per point; two points
+            // share one vector for the activation (their output rows are adjacent), a lone point uses 8 lanes
+            const __m512 folded_bias = _mm512_broadcast_f32x8(_mm256_loadu_ps(L.biases));
+            int p                    = 0;
+            if (c.out_stride == 8 && A != Activation::SOFTMAX) {
+                const __m512i evens = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+                for (; p + 1 < P; p += 2) {
+                    const __m512 a = _mm512_add_ps(acc[p], _mm512_permute_ps(acc[p], 0xB1));
+                    const __m512 b = _mm512_add_ps(acc[p + 1], _mm512_permute_ps(acc[p + 1], 0xB1));
+                    __m512 both[1] = {_mm512_add_ps(_mm512_permutex2var_ps(a, evens, b), folded_bias)};
+                    activate_store<Z16, 1, A>(L, both, c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
+                }
+            }
+            const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 0, 0, 0, 0, 0, 0, 0, 0);
+            const __m256 bias  = _mm256_loadu_ps(L.biases);
+            for (; p < P; ++p) {
+                const __m512 folded = _mm512_add_ps(acc[p], _mm512_permute_ps(acc[p], 0xB1));
+                __m256 units[1] = {_mm256_add_ps(_mm512_castps512_ps256(_mm512_permutexvar_ps(even, folded)), bias)};
+                activate_store<Y8, 1, A>(L, units, c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
+            }
+        }
+
+        template <int P, Activation A>
+        void run_channel_pairs_with(const LayerCall& c) {
+            int32_t p = c.begin;
+            for (; p + P <= c.end; p += P) {
+                tile_channel_pairs<P, A>(c, p);
+            }
+            for (; p < c.end; ++p) {
+                tile_channel_pairs<1, A>(c, p);
+            }
+        }
+
+        template <int P>
+        void run_channel_pairs(const LayerCall& c) {
+            switch (c.layer->activation) {
+                case Activation::IDENTITY:
+                    run_channel_pairs_with<P, Activation::IDENTITY>(c);
+                    break;
+                case Activation::RELU:
+                    run_channel_pairs_with<P, Activation::RELU>(c);
+                    break;
+                case Activation::SELU:
+                    run_channel_pairs_with<P, Activation::SELU>(c);
+                    break;
+                case Activation::TANH:
+                    run_channel_pairs_with<P, Activation::TANH>(c);
+                    break;
+                case Activation::SIGMOID:
+                    run_channel_pairs_with<P, Activation::SIGMOID>(c);
+                    break;
+                case Activation::SOFTMAX:
+                    run_channel_pairs_with<P, Activation::SOFTMAX>(c);
+                    break;
+            }
+        }
+
+#endif
+
+        template <class V, int NV, int P, Activation A>
+        void run_range_with(const LayerCall& c) {
+            int32_t p = c.begin;
+            for (; p + P <= c.end; p += P) {
+                tile<V, NV, P, A>(c, p);
+            }
+            for (; p < c.end; ++p) {
+                tile<V, NV, 1, A>(c, p);
+            }
+        }
+
+        template <class V, int NV, int P>
+        void run_range(const LayerCall& c) {
+            switch (c.layer->activation) {
+                case Activation::IDENTITY:
+                    run_range_with<V, NV, P, Activation::IDENTITY>(c);
+                    break;
+                case Activation::RELU:
+                    run_range_with<V, NV, P, Activation::RELU>(c);
+                    break;
+                case Activation::SELU:
+                    run_range_with<V, NV, P, Activation::SELU>(c);
+                    break;
+                case Activation::TANH:
+                    run_range_with<V, NV, P, Activation::TANH>(c);
+                    break;
+                case Activation::SIGMOID:
+                    run_range_with<V, NV, P, Activation::SIGMOID>(c);
+                    break;
+                case Activation::SOFTMAX:
+                    run_range_with<V, NV, P, Activation::SOFTMAX>(c);
+                    break;
+            }
+        }
+
+    }  // namespace
+}  // namespace kestrel::visualmesh::detail
