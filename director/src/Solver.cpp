@@ -280,9 +280,9 @@ namespace kestrel::director {
         }
 
         // orders tasks best first by challenge priority (insertion keeps emission order among equals)
-        std::vector<TaskPtr> sorted_best_first(std::vector<TaskPtr> tasks) const {
+        std::vector<TaskPtr> sorted_best_first(const std::vector<TaskPtr>& tasks) const {
             std::vector<TaskPtr> out;
-            for (auto& t : tasks) {
+            for (const auto& t : tasks) {
                 auto it = out.begin();
                 while (it != out.end() && !challenge(it->get(), t.get())) {
                     ++it;
