@@ -1442,5 +1442,43 @@ namespace kestrel::director::test {
             EXPECT_FALSE(h.solver.is_active(first));
         }
 
+        TEST(DirectorSolver, when_causing_two_whens) {
+            Harness h;
+            // one provider gated on two states, each caused by a different running group: both are pushed at once
+            h.provide("Kick",
+                      [](Ctx& c) { c.log("kick executed"); },
+                      {h.when_eq("Stability", ALLOW), h.when_eq("HeadStill", ALLOW)});
+            for (std::string g : {"Walk", "Look"}) {
+                const std::string state = g == "Walk" ? "Stability" : "HeadStill";
+                h.provide(g, [g](Ctx& c) { c.log(g + " normal"); });
+                h.provide(g,
+                          [g, state](Ctx& c) {
+                              c.log(g + " causing " + state);
+                              c.state(state, ALLOW);
+                          },
+                          {},
+                          {h.causing(state, ALLOW)});
+            }
+            h.set_state("Stability", BLOCK);
+            h.set_state("HeadStill", BLOCK);
+            h.step("emitting walk and look", [&] {
+                h.emit_root("Walk", "", 10);
+                h.emit_root("Look", "", 10);
+            });
+            h.step("emitting kick", [&] { h.emit_root("Kick", "", 50); });
+            h.step("removing kick", [&] { h.remove_root("Kick"); });
+            expect_events(h,
+                          {"emitting walk and look",
+                           "Walk normal",
+                           "Look normal",
+                           "emitting kick",
+                           "Walk causing Stability",
+                           "Look causing HeadStill",
+                           "kick executed",
+                           "removing kick",
+                           "Walk normal",
+                           "Look normal"});
+        }
+
     }  // namespace
 }  // namespace kestrel::director::test
