@@ -1205,5 +1205,569 @@ namespace kestrel::director {
             p.expect({"emitting parent", "A NEW_TASK", "B NEW_TASK", "advancing 100 ms", "B WAIT", "A WAIT"});
         }
 
+        // ---- needs_blocking / needs_joining_removal / needs_watcher_removal
+        // ------------------------------------------
+
+        class NeedsBlockingReactor : public BehaviourReactor {
+        public:
+            NeedsBlockingReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<Complex>, Needs<SimpleTask>>().then([this, &events](const Complex& c) {
+                    events.push_back("emitting tasks from complex: " + c.msg);
+                    emit<Task>(std::make_unique<SimpleTask>(SimpleTask{c.msg}));
+                });
+                on<Provide<SimpleTask>>().then([&events](const SimpleTask& t) { events.push_back(t.msg); });
+            }
+        };
+
+        TEST(DirectorAdapter, needs_blocking) {
+            Plant p;
+            p.install<NeedsBlockingReactor>();
+            p.start();
+            p.step("requesting simple task", [&] { p.root(SimpleTask{"simple task"}, 50); });
+            p.step("requesting low priority complex task", [&] { p.root(Complex{"low priority complex task"}, 1); });
+            p.step("requesting high priority complex task",
+                   [&] { p.root(Complex{"high priority complex task"}, 100); });
+            p.expect({"requesting simple task",
+                      "simple task",
+                      "requesting low priority complex task",
+                      "requesting high priority complex task",
+                      "emitting tasks from complex: high priority complex task",
+                      "high priority complex task"});
+        }
+
+        TEST(DirectorAdapter, needs_joining_removal) {
+            Plant p;
+            p.install<NeedsJoiningReactor>();
+            p.start();
+            p.step("emitting complex task 1", [&] { p.root(ComplexN<1>{}, 50); });
+            p.step("emitting complex task 2", [&] { p.root(ComplexN<2>{}, 40); });
+            p.step("removing complex task 1", [&] { p.remove<ComplexN<1>>(); });
+            p.expect({"emitting complex task 1",
+                      "emitting tasks from complex task 1",
+                      "simple task - complex task 1",
+                      "emitting complex task 2",
+                      "removing complex task 1",
+                      "emitting tasks from complex task 2",
+                      "simple task - complex task 2"});
+        }
+
+        TEST(DirectorAdapter, needs_watcher_removal) {
+            Plant p;
+            p.install<NeedsBlockingReactor>();
+            p.start();
+            p.step("emitting simple task", [&] { p.root(SimpleTask{"root"}, 50); });
+            p.step("emitting blocked complex task", [&] { p.root(Complex{"blocked"}, 10); });
+            p.step("removing blocked complex task", [&] { p.remove<Complex>(); });
+            p.step("removing simple task", [&] { p.remove<SimpleTask>(); });
+            p.expect({"emitting simple task",
+                      "root",
+                      "emitting blocked complex task",
+                      "removing blocked complex task",
+                      "removing simple task"});
+        }
+
+        // ---- watcher_removal family -------------------------------------------------------------------------------
+
+        struct SubSub {
+            std::string msg;
+        };
+        struct Tertiary {};
+        struct SubMsg {
+            std::string msg;
+        };
+
+        template <bool NEEDS>
+        class WatcherReactor : public BehaviourReactor {
+        public:
+            WatcherReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                primary = on<Provide<Primary>, Optional<Trigger<Ping>>>().then([this](const Primary&, RunReason r) {
+                    if (r != RunReason::OTHER_TRIGGER) {
+                        emit<Task>(std::make_unique<SubMsg>(SubMsg{"primary task"}));
+                    }
+                });
+                if constexpr (NEEDS) {
+                    on<Provide<SubMsg>, Needs<SubSub>>().then(
+                        [this](const SubMsg& t) { emit<Task>(std::make_unique<SubSub>(SubSub{t.msg})); });
+                    on<Provide<Secondary>, Needs<SubMsg>>().then(
+                        [this] { emit<Task>(std::make_unique<SubMsg>(SubMsg{"secondary task"})); });
+                    on<Provide<Tertiary>, Needs<SubMsg>>().then(
+                        [this] { emit<Task>(std::make_unique<SubMsg>(SubMsg{"tertiary task"})); });
+                } else {
+                    on<Provide<SubMsg>>().then(
+                        [this](const SubMsg& t) { emit<Task>(std::make_unique<SubSub>(SubSub{t.msg})); });
+                    on<Provide<Secondary>>().then(
+                        [this] { emit<Task>(std::make_unique<SubMsg>(SubMsg{"secondary task"})); });
+                    on<Provide<Tertiary>>().then(
+                        [this] { emit<Task>(std::make_unique<SubMsg>(SubMsg{"tertiary task"})); });
+                }
+                on<Provide<SubSub>>().then([&events](const SubSub& t) { events.push_back(t.msg); });
+            }
+            ReactionHandle primary;
+        };
+
+        TEST(DirectorAdapter, watcher_removal_double) {
+            Plant p;
+            p.install<WatcherReactor<true>>();
+            p.start();
+            p.step("emitting primary task", [&] { p.root(Primary{}, 2); });
+            p.step("emitting secondary task", [&] { p.root(Secondary{}, 1); });
+            p.step("emitting tertiary task", [&] { p.root(Tertiary{}, 0); });
+            p.step("removing primary task", [&] { p.remove<Primary>(); });
+            p.expect({"emitting primary task",
+                      "primary task",
+                      "emitting secondary task",
+                      "emitting tertiary task",
+                      "removing primary task",
+                      "secondary task"});
+        }
+
+        TEST(DirectorAdapter, watcher_removal_double_priority) {
+            Plant p;
+            p.install<WatcherReactor<true>>();
+            p.start();
+            p.step("emitting primary task", [&] { p.root(Primary{}); });
+            p.step("emitting secondary task", [&] { p.root(Secondary{}); });
+            p.step("emitting tertiary task", [&] { p.root(Tertiary{}); });
+            p.step("removing primary task", [&] { p.remove<Primary>(); });
+            p.expect({"emitting primary task",
+                      "primary task",
+                      "emitting secondary task",
+                      "emitting tertiary task",
+                      "removing primary task",
+                      "secondary task"});
+        }
+
+        TEST(DirectorAdapter, double_watcher_removal) {
+            Plant p;
+            p.install<WatcherReactor<false>>();
+            p.start();
+            p.step("emitting primary task", [&] { p.root(Primary{}); });
+            p.step("emitting secondary task", [&] { p.root(Secondary{}); });
+            p.step("emitting tertiary task", [&] { p.root(Tertiary{}); });
+            p.step("removing primary task", [&] { p.remove<Primary>(); });
+            p.expect({"emitting primary task",
+                      "primary task",
+                      "emitting secondary task",
+                      "emitting tertiary task",
+                      "removing primary task",
+                      "secondary task"});
+        }
+
+        TEST(DirectorAdapter, watcher_removal_nullptr) {
+            Plant p;
+            p.install<WatcherReactor<true>>();
+            p.start();
+            p.step("emitting primary task", [&] { p.root(Primary{}, 1); });
+            p.step("emitting secondary task", [&] { p.root(Secondary{}, 0); });
+            p.step("removing primary task", [&] { p.remove<Primary>(); });
+            p.expect({"emitting primary task",
+                      "primary task",
+                      "emitting secondary task",
+                      "removing primary task",
+                      "secondary task"});
+        }
+
+        TEST(DirectorAdapter, watcher_removal_trigger) {
+            Plant p;
+            p.install<WatcherReactor<true>>();
+            p.start();
+            p.step("emitting primary task", [&] { p.root(Primary{}, 1); });
+            p.step("emitting secondary task", [&] { p.root(Secondary{}, 0); });
+            // the Ping re-runs the primary provider, which emits nothing: its subtask goes and the watcher takes over
+            p.step("removing primary task", [&] { p.emit(Ping{}); });
+            p.expect({"emitting primary task",
+                      "primary task",
+                      "emitting secondary task",
+                      "removing primary task",
+                      "secondary task"});
+        }
+
+        // ---- self_intersection / past_self_intersection / use_after_free --------------------------------------------
+
+        struct Dependency {
+            std::string msg;
+        };
+
+        class SelfIntersectionReactor : public BehaviourReactor {
+        public:
+            SelfIntersectionReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<MainTaskT>>().then([this, &events] {
+                    events.push_back("emitting task 1");
+                    emit<Task>(std::make_unique<Simple<1>>(Simple<1>{"1"}), 0, true);
+                    events.push_back("emitting task 2");
+                    emit<Task>(std::make_unique<Simple<2>>(Simple<2>{"2"}), 0, true);
+                });
+                sub<1>(events);
+                sub<2>(events);
+                on<Provide<Dependency>>().then(
+                    [&events](const Dependency& d) { events.push_back("dependency from subtask " + d.msg); });
+            }
+            struct MainTaskT {};
+
+        private:
+            template <int I>
+            void sub(Events& events) {
+                on<Provide<Simple<I>>, Needs<Dependency>>().then([this, &events](const Simple<I>& t) {
+                    events.push_back("subtask " + t.msg + " executed");
+                    emit<Task>(std::make_unique<Dependency>(Dependency{t.msg}));
+                });
+            }
+        };
+
+        TEST(DirectorAdapter, self_intersection) {
+            Plant p;
+            p.install<SelfIntersectionReactor>();
+            p.start();
+            for (int round = 0; round < 2; ++round) {
+                p.step("emitting main task", [&] { p.root(SelfIntersectionReactor::MainTaskT{}); });
+                p.step("removing main task", [&] { p.remove<SelfIntersectionReactor::MainTaskT>(); });
+            }
+            const Events once = {"emitting main task",
+                                 "emitting task 1",
+                                 "emitting task 2",
+                                 "subtask 1 executed",
+                                 "dependency from subtask 1",
+                                 "removing main task"};
+            Events expected   = once;
+            expected.insert(expected.end(), once.begin(), once.end());
+            p.expect(expected);
+        }
+
+        class PastSelfReactor : public BehaviourReactor {
+        public:
+            PastSelfReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<ParentN>>().then([this, &events](const ParentN& t) {
+                    events.push_back("running main task");
+                    if (t.subtask == 1) {
+                        emit<Task>(std::make_unique<Simple<1>>());
+                    } else {
+                        emit<Task>(std::make_unique<Simple<2>>());
+                    }
+                });
+                sub<1>(events);
+                sub<2>(events);
+                on<Provide<Dependency>>().then(
+                    [&events](const Dependency& d) { events.push_back("running common dependency from " + d.msg); });
+            }
+
+        private:
+            template <int I>
+            void sub(Events& events) {
+                on<Provide<Simple<I>>, Needs<Dependency>>().then([this, &events] {
+                    events.push_back("running subtask " + std::to_string(I));
+                    emit<Task>(std::make_unique<Dependency>(Dependency{"subtask " + std::to_string(I)}));
+                });
+            }
+        };
+
+        TEST(DirectorAdapter, past_self_intersection) {
+            Plant p;
+            p.install<PastSelfReactor>();
+            p.start();
+            p.step("requesting main task with subtask 1", [&] { p.root(ParentN{1}); });
+            p.step("requesting main task with subtask 2", [&] { p.root(ParentN{2}); });
+            p.expect({"requesting main task with subtask 1",
+                      "running main task",
+                      "running subtask 1",
+                      "running common dependency from subtask 1",
+                      "requesting main task with subtask 2",
+                      "running main task",
+                      "running subtask 2",
+                      "running common dependency from subtask 2"});
+        }
+
+        class UseAfterFreeReactor : public BehaviourReactor {
+        public:
+            UseAfterFreeReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<TaskA>>().then([this, &events] {
+                    events.push_back("TaskA executed - emitting subtasks");
+                    emit<Task>(std::make_unique<TaskB>(), 10);
+                    emit<Task>(std::make_unique<SimpleTask>(), 20);
+                    emit<Task>(std::make_unique<TaskA>(), 1000, true);  // its own type: can never beat its parent
+                });
+                on<Provide<TaskB>>().then([this, &events] {
+                    events.push_back("TaskB executed");
+                    emit<Task>(std::unique_ptr<TaskB>(nullptr));
+                    emit<Task>(std::unique_ptr<SimpleTask>(nullptr));
+                });
+                on<Provide<SimpleTask>>().then([&events] { events.push_back("TaskC executed"); });
+            }
+        };
+
+        TEST(DirectorAdapter, use_after_free) {
+            Plant p;
+            p.install<UseAfterFreeReactor>();
+            p.start();
+            p.step("Step 1: Starting cascade", [&] { p.root(TaskA{}, 50); });
+            p.step("Step 2: Force cleanup", [&] { p.remove<TaskA>(); });
+            p.expect({"Step 1: Starting cascade",
+                      "TaskA executed - emitting subtasks",
+                      "TaskC executed",
+                      "TaskB executed",
+                      "Step 2: Force cleanup"});
+            EXPECT_TRUE(p.plant.extension<DirectorService>().snapshot().tasks.empty());
+        }
+
+        // ---- done_task / root_done / wait_task_cancel / missing_provider -------------------------------------------
+
+        class DoneReactor : public BehaviourReactor {
+        public:
+            DoneReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<Parent>, Uses<Sub>>().then(
+                    [this, &events](const Parent&, RunReason r, const Uses<Sub>& sub) {
+                        if (r == RunReason::SUBTASK_DONE) {
+                            events.push_back("parent saw subtask done: " + std::to_string(sub.done));
+                            emit<Task>(std::make_unique<Continue>());
+                        } else {
+                            events.push_back("parent emits child");
+                            emit<Task>(std::make_unique<Sub>());
+                        }
+                    });
+                on<Provide<Sub>>().then([this, &events] {
+                    events.push_back("child done");
+                    emit<Task>(std::make_unique<Done>());
+                });
+                on<Stop<Sub>>().then([&events] { events.push_back("child stopped"); });
+                on<Provide<TaskA>>().then([this, &events] {
+                    events.push_back("task executed, done");
+                    emit<Task>(std::make_unique<Done>());
+                });
+                on<Stop<TaskA>>().then([&events] { events.push_back("task stopped"); });
+            }
+        };
+
+        TEST(DirectorAdapter, done_task) {
+            Plant p;
+            p.install<DoneReactor>();
+            p.start();
+            p.step("emitting parent", [&] { p.root(Parent{}); });
+            p.step("removing parent", [&] { p.remove<Parent>(); });
+            p.expect({"emitting parent",
+                      "parent emits child",
+                      "child done",
+                      "parent saw subtask done: 1",
+                      "removing parent",
+                      "child stopped"});
+        }
+
+        TEST(DirectorAdapter, root_done) {
+            Plant p;
+            p.install<DoneReactor>();
+            p.start();
+            p.step("emitting task", [&] { p.root(TaskA{}); });
+            p.step("emitting task again", [&] { p.root(TaskA{}); });
+            p.expect({"emitting task",
+                      "task executed, done",
+                      "task stopped",
+                      "emitting task again",
+                      "task executed, done",
+                      "task stopped"});
+        }
+
+        class WaitCancelReactor : public BehaviourReactor {
+        public:
+            WaitCancelReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<SimpleTask>>().then([this, &events](const SimpleTask& t, RunReason r) {
+                    events.push_back("task " + t.msg + " " + reason(r));
+                    if (t.msg == "wait") {
+                        emit<Task>(std::make_unique<Wait>(Wait{powerplant.clock().now() + 100ms}));
+                    }
+                });
+            }
+        };
+
+        TEST(DirectorAdapter, wait_task_cancel) {
+            Plant p;
+            p.install<WaitCancelReactor>();
+            p.start();
+            p.step("emitting waiting task", [&] { p.root(SimpleTask{"wait"}); });
+            p.step("emitting task without wait", [&] { p.root(SimpleTask{"plain"}); });
+            p.step("advancing 200 ms", [&] { p.plant.advance_by(200ms); });
+            p.expect({"emitting waiting task",
+                      "task wait NEW_TASK",
+                      "emitting task without wait",
+                      "task plain NEW_TASK",
+                      "advancing 200 ms"});
+        }
+
+        TEST(DirectorAdapter, wait_task) {
+            Plant p;
+            p.install<WaitCancelReactor>();
+            p.start();
+            p.step("emitting waiting task", [&] { p.root(SimpleTask{"wait"}); });
+            p.step("advancing 50 ms", [&] { p.plant.advance_by(50ms); });
+            p.step("advancing 50 ms", [&] { p.plant.advance_by(50ms); });
+            // the WAIT run emits a new Wait again (the provider always does for "wait")
+            p.expect({"emitting waiting task",
+                      "task wait NEW_TASK",
+                      "advancing 50 ms",
+                      "advancing 50 ms",
+                      "task wait WAIT"});
+        }
+
+        // ---- simple_task_tree / start_stop / done_reset / uses_state_root / missing_provider -----------------------
+
+        struct TreeA {};
+        struct TreeB {};
+        struct TreeC {};
+
+        class TreeReactor : public BehaviourReactor {
+        public:
+            TreeReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<Parent>>().then([this, &events] {
+                    events.push_back("root");
+                    emit<Task>(std::make_unique<TreeA>());
+                    emit<Task>(std::make_unique<TreeB>());
+                });
+                on<Provide<TreeA>>().then([this, &events] {
+                    events.push_back("a");
+                    emit<Task>(std::make_unique<TreeC>());
+                });
+                on<Provide<TreeB>>().then([&events] { events.push_back("b"); });
+                on<Provide<TreeC>>().then([&events] { events.push_back("c"); });
+            }
+        };
+
+        TEST(DirectorAdapter, simple_task_tree) {
+            Plant p;
+            p.install<TreeReactor>();
+            p.start();
+            p.step("emitting root", [&] { p.root(Parent{}); });
+            p.expect({"emitting root", "root", "a", "b", "c"});
+        }
+
+        class StartStopReactor : public BehaviourReactor {
+        public:
+            StartStopReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<ParentN>>().then([this, &events](const ParentN& t) {
+                    if (t.subtask == 1) {
+                        events.push_back("parent emits child");
+                        emit<Task>(std::make_unique<Sub>());
+                    } else {
+                        events.push_back("parent emits nothing");
+                    }
+                });
+                on<Start<Sub>>().then([&events] { events.push_back("child started"); });
+                on<Provide<Sub>>().then([&events] { events.push_back("child executed"); });
+                on<Stop<Sub>>().then([&events] { events.push_back("child stopped"); });
+            }
+        };
+
+        TEST(DirectorAdapter, start_stop) {
+            Plant p;
+            p.install<StartStopReactor>();
+            p.start();
+            p.step("emitting parent with child", [&] { p.root(ParentN{1}); });
+            p.step("emitting parent without child", [&] { p.root(ParentN{2}); });
+            p.expect({"emitting parent with child",
+                      "parent emits child",
+                      "child started",
+                      "child executed",
+                      "emitting parent without child",
+                      "parent emits nothing",
+                      "child stopped"});
+        }
+
+        class DoneResetReactor : public BehaviourReactor {
+        public:
+            DoneResetReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<Complex>, Uses<SimpleTask>>().then(
+                    [this, &events](const Complex& c, RunReason r, const Uses<SimpleTask>& child) {
+                        events.push_back("parent " + reason(r) + " child done: " + std::to_string(child.done));
+                        if (r == RunReason::SUBTASK_DONE) {
+                            emit<Task>(std::make_unique<Continue>());
+                        } else {
+                            emit<Task>(std::make_unique<SimpleTask>(SimpleTask{c.msg}));
+                        }
+                    });
+                on<Provide<SimpleTask>>().then([this, &events](const SimpleTask& t) {
+                    events.push_back("child " + t.msg);
+                    if (t.msg == "finish") {
+                        emit<Task>(std::make_unique<Done>());
+                    }
+                });
+            }
+        };
+
+        TEST(DirectorAdapter, done_reset) {
+            Plant p;
+            p.install<DoneResetReactor>();
+            p.start();
+            p.step("emitting finishing child", [&] { p.root(Complex{"finish"}); });
+            p.step("emitting running child", [&] { p.root(Complex{"keep going"}); });
+            p.step("emitting parent again", [&] { p.root(Complex{"again"}); });
+            p.expect({"emitting finishing child",
+                      "parent NEW_TASK child done: 0",
+                      "child finish",
+                      "parent SUBTASK_DONE child done: 1",
+                      "emitting running child",
+                      "parent NEW_TASK child done: 1",
+                      "child keep going",
+                      "emitting parent again",
+                      "parent NEW_TASK child done: 0",
+                      "child again"});
+        }
+
+        class UsesRootReactor : public BehaviourReactor {
+        public:
+            UsesRootReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<SimpleTask>>().then(
+                    [&events](const SimpleTask& t) { events.push_back("task executed " + t.msg); });
+                on<Provide<Blocker>>().then(
+                    [this] { emit<Task>(std::make_unique<SimpleTask>(SimpleTask{"from blocker"})); });
+            }
+        };
+
+        TEST(DirectorAdapter, uses_state_root) {
+            Plant p;
+            p.install<UsesRootReactor>();
+            p.start();
+            p.step("emitting blocker", [&] { p.root(Blocker{}, 50); });
+            p.step("emitting root task", [&] { p.root(SimpleTask{"from root"}, 10); });
+            int queued = 0;
+            for (const auto& t : p.plant.extension<DirectorService>().snapshot().tasks) {
+                if (t.requester == "root" && t.type.find("SimpleTask") != std::string::npos) {
+                    EXPECT_EQ(t.status, "queued");
+                    ++queued;
+                }
+            }
+            EXPECT_EQ(queued, 1);
+            p.step("removing blocker", [&] { p.remove<Blocker>(); });
+            p.expect({"emitting blocker",
+                      "task executed from blocker",
+                      "emitting root task",
+                      "removing blocker",
+                      "task executed from root"});
+        }
+
+        class MissingReactor : public BehaviourReactor {
+        public:
+            MissingReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<Parent>>().then([this, &events] {
+                    events.push_back("parent emits missing and present");
+                    emit<Task>(std::make_unique<Missing>(), 0, true);
+                    emit<Task>(std::make_unique<Sub>());
+                });
+                on<Provide<Sub>>().then([&events] { events.push_back("present executed"); });
+                on<Provide<Other>>().then([&events] { events.push_back("other executed"); });
+            }
+        };
+
+        TEST(DirectorAdapter, missing_provider) {
+            Plant p;
+            p.install<MissingReactor>();
+            p.start();
+            p.step("emitting missing root", [&] { p.root(Missing{}); });
+            p.step("emitting parent", [&] { p.root(Parent{}); });
+            p.step("emitting other", [&] { p.root(Other{}); });
+            p.expect({"emitting missing root",
+                      "emitting parent",
+                      "parent emits missing and present",
+                      "present executed",
+                      "emitting other",
+                      "other executed"});
+            EXPECT_TRUE(p.logged("no provider for task type"));
+        }
+
     }  // namespace
 }  // namespace kestrel::director
