@@ -808,8 +808,11 @@ namespace kestrel {
         Impl& s = *impl_;
         {
             const std::lock_guard lock(s.mutex);
+            if (s.state == Impl::State::INIT) {
+                throw std::logic_error("PowerPlant::advance_to: call start() first");
+            }
             if (s.state != Impl::State::RUNNING) {
-                return;
+                return;  // after shutdown time no longer moves (documented)
             }
         }
         s.drain();

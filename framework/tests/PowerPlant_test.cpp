@@ -548,6 +548,27 @@ TEST(PowerPlant, StartupRunsBeforeQueuedTasksAndShutdownOnce) {
     EXPECT_EQ(r.events, (std::vector<std::string>{"startup", "a", "shutdown"}));
 }
 
+TEST(PowerPlant, ShutdownBeforeStartRunsStartupAndShutdownThenReturns) {
+    PowerPlant plant(threaded(2));
+    auto& r = plant.install<Timed>();
+    plant.shutdown();
+    plant.start();  // returns at once instead of blocking forever
+    EXPECT_EQ(r.events, (std::vector<std::string>{"startup", "shutdown"}));
+}
+
+TEST(PowerPlant, SteppingBeforeStartIsAnErrorAndAfterShutdownDoesNothing) {
+    PowerPlant plant(PowerPlant::stepped());
+    auto& r = plant.install<Timed>();
+    EXPECT_THROW(plant.advance_to(at(1s)), std::logic_error);
+    plant.start();
+    plant.advance_to(at(1s));
+    EXPECT_EQ(r.ten_hz.size(), 10U);
+    plant.shutdown();
+    plant.advance_to(at(2s));
+    EXPECT_EQ(r.ten_hz.size(), 10U);
+    EXPECT_THROW(PowerPlant(threaded(1)).run_until_idle(), std::logic_error);
+}
+
 TEST(PowerPlant, ThreadedEveryFollowsTheRealClock) {
     PowerPlant plant(threaded(1));
     struct Tick : Reactor {

@@ -99,8 +99,9 @@ namespace kestrel::testing {
             explicit Recorder(Environment env) : Reactor(std::move(env)) {}
             template <typename T>
             void watch(std::function<std::string(const T&)> describe, std::string type) {
+                std::string label = "record " + type;
                 on<Trigger<T>, Priority::REALTIME>().then(
-                    "record " + type, [this, describe = std::move(describe), type = std::move(type)](const T& value) {
+                    std::move(label), [this, describe = std::move(describe), type = std::move(type)](const T& value) {
                         events.push_back(Event{powerplant.clock().now(), type, describe(value)});
                     });
             }

@@ -112,7 +112,8 @@ namespace kestrel {
 
         /// STEPPED: run every queued task (and Idle reactions when the plant becomes idle), on this thread.
         void run_until_idle();
-        /// STEPPED: run every timer due up to t and every task they cause; the clock ends at t.
+        /// STEPPED: run every timer due up to t and every task they cause; the clock ends at t. Throws before
+        /// start(); does nothing after shutdown.
         void advance_to(Clock::time_point t);
         void advance_by(Clock::duration d) { advance_to(clock_.now() + d); }
         /// The next pending timer (Every or delay emit), if any.

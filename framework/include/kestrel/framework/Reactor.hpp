@@ -178,16 +178,16 @@ namespace kestrel {
         };
 
         template <typename T>
-        struct is_tuple : std::false_type {};
+        struct IsTuple : std::false_type {};
         template <typename... T>
-        struct is_tuple<std::tuple<T...>> : std::true_type {};
+        struct IsTuple<std::tuple<T...>> : std::true_type {};
 
         /// A word's data as a tuple (words without get() give an empty tuple; tuples are flattened).
         template <typename W>
         auto get_of(const TaskContext& ctx) {
             if constexpr (HasGet<W>) {
                 auto value = W::get(ctx);
-                if constexpr (is_tuple<decltype(value)>::value) {
+                if constexpr (IsTuple<decltype(value)>::value) {
                     return value;
                 } else {
                     return std::make_tuple(std::move(value));
@@ -256,9 +256,9 @@ namespace kestrel {
 
         /// Index of the first word whose bind() takes the runtime arguments (or sizeof...(Words) if none).
         template <typename ArgsTuple, typename... Words>
-        struct args_target;
+        struct ArgsTarget;
         template <typename... A, typename... Words>
-        struct args_target<std::tuple<A...>, Words...> {
+        struct ArgsTarget<std::tuple<A...>, Words...> {
             static constexpr std::size_t value = [] {
                 std::size_t index = 0;
                 std::size_t found = sizeof...(Words);
@@ -289,7 +289,7 @@ namespace kestrel {
     template <typename... Words>
     template <typename... Args>
     std::function<void(BindContext&)> Reactor::Binder<Words...>::make_bind(Args&&... args) {
-        constexpr std::size_t target = detail::args_target<std::tuple<Args...>, Words...>::value;
+        constexpr std::size_t target = detail::ArgsTarget<std::tuple<Args...>, Words...>::value;
         static_assert(sizeof...(Args) == 0 || target < sizeof...(Words),
                       "on<...>(args): no word's bind() takes these runtime arguments");
         return [... args = std::forward<Args>(args)](BindContext& ctx) mutable {

@@ -86,14 +86,14 @@ namespace kestrel {
 
     namespace detail {
         template <typename T>
-        struct single_datum;
+        struct SingleDatum;
         template <typename T>
-        struct single_datum<std::shared_ptr<const T>> {
+        struct SingleDatum<std::shared_ptr<const T>> {
             using type = T;
             static std::shared_ptr<const T> of(std::shared_ptr<const T> v) { return v; }
         };
         template <typename T>
-        struct single_datum<std::tuple<std::shared_ptr<const T>>> {
+        struct SingleDatum<std::tuple<std::shared_ptr<const T>>> {
             using type = T;
             static std::shared_ptr<const T> of(std::tuple<std::shared_ptr<const T>> v) { return std::get<0>(v); }
         };
@@ -104,7 +104,7 @@ namespace kestrel {
     template <std::size_t N, typename W>
     struct Last {
         static_assert(N > 0, "Last<N, W> needs N > 0");
-        using Datum = detail::single_datum<decltype(W::get(std::declval<const TaskContext&>()))>;
+        using Datum = detail::SingleDatum<decltype(W::get(std::declval<const TaskContext&>()))>;
         using T     = typename Datum::type;
         struct Window {
             std::mutex mutex;
