@@ -346,10 +346,10 @@ namespace kestrel {
         }
 
         /// after a task ran (lock held): release its groups; true when the plant just became idle
-        bool finish(const Task& task) {
+        bool finish(const Reaction& reaction) {
             --running;
-            if (!task.reaction->groups_.empty()) {
-                for (const auto& [key, concurrency] : task.reaction->groups_) {
+            if (!reaction.groups_.empty()) {
+                for (const auto& [key, concurrency] : reaction.groups_) {
                     --groups_held[key];
                 }
                 work_cv.notify_all();
@@ -384,19 +384,21 @@ namespace kestrel {
 
         void worker_loop() {
             std::unique_lock lock(mutex);
+            bool spun = false;
             while (true) {
                 if (auto task = pop(pool, true)) {
+                    spun = false;
                     lock.unlock();
                     run_task(*task);
-                    acquire(lock);
-                    const bool idle = finish(*task);
-                    // destroy the task (and its data) outside the lock
-                    lock.unlock();
+                    // the task and its data are destroyed outside the lock; the reaction stays for finish()
+                    const std::shared_ptr<Reaction> reaction = task->reaction;
                     task.reset();
-                    if (idle) {
-                        fire_idle();
-                    }
                     acquire(lock);
+                    if (finish(*reaction)) {
+                        lock.unlock();
+                        fire_idle();
+                        acquire(lock);
+                    }
                     continue;
                 }
                 if (state == State::STOPPING &&
@@ -404,17 +406,21 @@ namespace kestrel {
                     main_cv.notify_all();
                     return;
                 }
-                // spin a little before sleeping: a task that arrives soon starts without a futex wake-up
-                if (spin_for_work(lock)) {
+                // spin a little before sleeping: a task that arrives soon starts without a futex wake-up. The queue
+                // and state are looked at again under the lock before sleeping (the lock was free during the spin)
+                if (!spun && spin_for_work(lock)) {
+                    spun = true;
                     continue;
                 }
+                spun = false;
                 ++sleepers;
                 work_cv.wait(lock);
                 --sleepers;
             }
         }
 
-        /// lock held on entry and exit; true if work appeared within the spin budget or the state changed
+        /// lock held on entry and exit; false when spinning is off (nothing was released), else true once work
+        /// appeared or the budget ran out: the caller must look at the queue again either way
         bool spin_for_work(std::unique_lock<std::mutex>& lock) {
             const auto budget = plant.options_.spin;
             if (budget.count() <= 0 || state != State::RUNNING) {
@@ -431,8 +437,7 @@ namespace kestrel {
                 }
             }
             acquire(lock);
-            // a shutdown during the spin must be seen before sleeping, or its wake-up is lost
-            return found || state != State::RUNNING;
+            return true;
         }
 
         void main_loop() {
@@ -442,7 +447,7 @@ namespace kestrel {
                     lock.unlock();
                     run_task(*task);
                     lock.lock();
-                    const bool idle = finish(*task);
+                    const bool idle = finish(*task->reaction);
                     lock.unlock();
                     task.reset();
                     if (idle) {
@@ -470,7 +475,7 @@ namespace kestrel {
                     lock.unlock();
                     run_task(*task);
                     lock.lock();
-                    const bool idle = finish(*task);
+                    const bool idle = finish(*task->reaction);
                     lock.unlock();
                     task.reset();
                     if (idle) {

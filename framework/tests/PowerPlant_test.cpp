@@ -66,9 +66,11 @@ namespace {
         std::thread thread_;
     };
 
+    /// threaded plants in these tests spin before sleeping, so that path is exercised too (others use the default)
     PowerPlant::Options threaded(int threads) {
         PowerPlant::Options o;
         o.threads = threads;
+        o.spin    = 50us;
         return o;
     }
 

@@ -57,9 +57,10 @@ namespace kestrel {
         bool statistics = true;
         /// Display level of newly installed reactors.
         LogLevel log_level = INFO;
-        /// How long an idle worker spins for new work before it sleeps (THREADED). Spinning turns a queued emit's
-        /// wake-up from a futex round trip (tens of microseconds) into well under one; zero never spins.
-        std::chrono::microseconds spin{50};
+        /// How long an idle worker spins for new work before it sleeps (THREADED). On dedicated cores (the robot)
+        /// spinning turns a queued emit's wake-up from a futex round trip (microseconds) into well under one; on an
+        /// oversubscribed machine a spinning worker can hold the core its emitter needs, so the default is 0.
+        std::chrono::microseconds spin{0};
     };
 
     class Reactor;
