@@ -57,9 +57,10 @@ namespace kestrel {
         bool statistics = true;
         /// Display level of newly installed reactors.
         LogLevel log_level = INFO;
-        /// How long an idle worker spins for new work before it sleeps (THREADED). Spinning turns a queued emit's
-        /// wake-up from a futex round trip (tens of microseconds) into well under one; zero never spins.
-        std::chrono::microseconds spin{50};
+        /// How long an idle worker spins for new work before it sleeps (THREADED). On dedicated cores (the robot)
+        /// spinning turns a queued emit's wake-up from a futex round trip (microseconds) into well under one; on an
+        /// oversubscribed machine a spinning worker can hold the core its emitter needs, so the default is 0.
+        std::chrono::microseconds spin{0};
     };
 
     class Reactor;
@@ -112,7 +113,8 @@ namespace kestrel {
 
         /// STEPPED: run every queued task (and Idle reactions when the plant becomes idle), on this thread.
         void run_until_idle();
-        /// STEPPED: run every timer due up to t and every task they cause; the clock ends at t.
+        /// STEPPED: run every timer due up to t and every task they cause; the clock ends at t. Throws before
+        /// start(); does nothing after shutdown.
         void advance_to(Clock::time_point t);
         void advance_by(Clock::duration d) { advance_to(clock_.now() + d); }
         /// The next pending timer (Every or delay emit), if any.
