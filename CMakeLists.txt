@@ -18,6 +18,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+# MuJoCo 2.2.2 (Debian libmujoco-dev; its target lists libqhull-dev's headers, which ./b setup installs)
+find_package(mujoco 2.2 REQUIRED)
 
 enable_testing()
 

@@ -10,12 +10,10 @@ kestrel_add_library(kinematics
 # independent peers for tests and benchmarks only: KDL (tree built from urdfdom's parse) and MuJoCo
 find_package(orocos_kdl REQUIRED)
 find_package(urdfdom REQUIRED)
-# Debian's mujoco CMake package names a missing qhull include directory, so link the library directly
-find_library(KESTREL_MUJOCO_LIBRARY mujoco REQUIRED)
 add_library(kestrel_kinematics_peers STATIC peers/KdlModel.cpp peers/MujocoModel.cpp)
 target_include_directories(kestrel_kinematics_peers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/peers)
 target_link_libraries(kestrel_kinematics_peers PUBLIC Eigen3::Eigen ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES}
-                                                      ${KESTREL_MUJOCO_LIBRARY})
+                                                      mujoco::mujoco)
 target_include_directories(kestrel_kinematics_peers SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 kestrel_defaults(kestrel_kinematics_peers)
 

@@ -1,25 +1,6 @@
 # SPDX-License-Identifier: MIT
 # The simulated world on MuJoCo 2.2.2 (Debian libmujoco-dev, C API): MJCF world builder, stepping, ground truth,
 # and headless rendering through OSMesa.
-find_package(mujoco REQUIRED)
-# Debian's mujoco config names /usr/include/libqhull_r/ (from libqhull-dev, which it does not depend on) among its
-# include directories; CMake refuses a missing one, and the C API never includes qhull, so drop missing entries.
-# The target is made global so every consumer of kestrel::sim (modules, roles, benchmarks) resolves it.
-if(TARGET mujoco::mujoco)
-    get_target_property(kestrel_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
-    set(kestrel_mujoco_existing "")
-    foreach(dir ${kestrel_mujoco_includes})
-        if(EXISTS "${dir}")
-            list(APPEND kestrel_mujoco_existing "${dir}")
-        endif()
-    endforeach()
-    set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${kestrel_mujoco_existing}")
-    get_target_property(kestrel_mujoco_global mujoco::mujoco IMPORTED_GLOBAL)
-    if(NOT kestrel_mujoco_global)
-        set_target_properties(mujoco::mujoco PROPERTIES IMPORTED_GLOBAL TRUE)
-    endif()
-endif()
-
 kestrel_add_library(sim
     SOURCES src/RobotSpec.cpp src/Mjcf.cpp src/World.cpp
     PUBLIC kestrel::field kestrel::visualmesh_lens kestrel::kinematics Eigen3::Eigen
