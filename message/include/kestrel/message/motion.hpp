@@ -4,6 +4,7 @@
 /// Motion tasks (Director tasks of the skill and actuation layers) and the walk's state.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -25,6 +26,16 @@ namespace kestrel::message::motion {
         Eigen::Vector3d target = Eigen::Vector3d::UnitX();  ///< (m) point rPTt, or a direction uPTt, in the torso frame
         bool is_point          = false;                     ///< true: target is a point; false: a direction
     };
+
+    /// Actuation task: play a keyframe script (robot/nugus/scripts/<name>.yaml) on the body from the joints'
+    /// current angles; provided by actuation/Script, Done when the script has played.
+    struct PlayScript {
+        std::string name;                ///< script name, the file's stem (e.g. "StandUpFront")
+        double duration_modifier = 1.0;  ///< scales every frame's duration (< 1 plays faster), > 0
+    };
+
+    /// Skill task: get up from lying on the front, the back or a side; provided by skill/GetUp.
+    struct GetUp {};
 
     /// One servo's command.
     struct ServoCommand {
