@@ -1,0 +1,215 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The get-up scenario of GetUp_test: lay the simulated NUgus down, run GetUp through the Director, measure.
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "GetUp.hpp"
+#include "Lockstep.hpp"
+#include "Script.hpp"
+#include "SensorFilter.hpp"
+#include "Servos.hpp"
+#include "Simulator.hpp"
+#include "kestrel/director/Director.hpp"
+#include "kestrel/framework/Configuration.hpp"
+#include "kestrel/message/behaviour.hpp"
+#include "kestrel/message/motion.hpp"
+#include "kestrel/message/platform.hpp"
+#include "kestrel/nugus/ServoTable.hpp"
+#include "kestrel/script/Script_config.hpp"
+#include "kestrel/sim/RobotSpec.hpp"
+#include "kestrel/sim/World.hpp"
+
+namespace kestrel::module::skill::test {
+
+    using namespace std::chrono_literals;
+
+    enum class Lying { FRONT, BACK, LEFT_SIDE, RIGHT_SIDE };
+
+    inline std::string_view name(Lying l) {
+        switch (l) {
+            case Lying::FRONT:
+                return "Front";
+            case Lying::BACK:
+                return "Back";
+            case Lying::LEFT_SIDE:
+                return "LeftSide";
+            case Lying::RIGHT_SIDE:
+                return "RightSide";
+        }
+        return "?";
+    }
+
+    /// s, length of a robot/nugus script.
+    inline double script_length(const std::string& script) {
+        std::array<std::string_view, nugus::SERVO_COUNT> names{};
+        for (std::size_t i = 0; i < names.size(); ++i) {
+            names[i] = nugus::SERVO_TABLE[i].name;
+        }
+        return script::load_script(
+                   std::filesystem::path(KESTREL_SOURCE_DIR) / "robot/nugus/scripts" / (script + ".yaml"), names)
+            .duration();
+    }
+
+    /// The scripts GetUp should play for each case, in order.
+    inline std::vector<std::string> scripts_for(Lying l) {
+        switch (l) {
+            case Lying::FRONT:
+                return {"StandUpFront"};
+            case Lying::BACK:
+                return {"StandUpBack"};
+            default:
+                return {"RollToFront", "StandUpFront"};
+        }
+    }
+
+    /// Emits the GetUp root task once the sensor filter has settled, and writes down the Stability states and the
+    /// scripts played (from actuation/Script's log), with their times.
+    class Faller : public director::BehaviourReactor {
+    public:
+        Faller(Environment env, std::vector<std::string>& stability, std::vector<std::string>& events)
+            : BehaviourReactor(std::move(env)) {
+            on<Trigger<message::platform::RawSensors>>().then([this](const message::platform::RawSensors& s) {
+                if (!asked_ && s.timestamp >= Clock::time_point(START)) {
+                    asked_ = true;
+                    emit<Task>(std::make_unique<message::motion::GetUp>(), 10);
+                }
+            });
+            on<Trigger<message::behaviour::Stability>>().then(
+                [this, &stability, &events](const message::behaviour::Stability& s) {
+                    stability.emplace_back(message::behaviour::to_string(s));
+                    events.push_back("stability " + stability.back() + " at " + seconds());
+                });
+            on<Trigger<LogMessage>>().then([this, &events](const LogMessage& m) {
+                if (m.text.rfind("playing ", 0) == 0) {
+                    events.push_back("play " + m.text.substr(8, m.text.find(' ', 8) - 8) + " at " + seconds());
+                }
+            });
+        }
+        static constexpr auto START = 500ms;  ///< when the task is given (the robot lies still until then)
+
+    private:
+        std::string seconds() const {
+            std::ostringstream s;
+            s << std::chrono::duration<double>(powerplant.clock().now() - Clock::time_point(START)).count();
+            return s.str();
+        }
+        bool asked_ = false;
+    };
+
+    inline std::filesystem::path config_root() {
+        const auto root = std::filesystem::temp_directory_path() / "kestrel_get_up_config";
+        std::filesystem::create_directories(root);
+        for (const char* f : {"module/platform/Simulator/config/Simulator.yaml",
+                              "module/input/SensorFilter/config/SensorFilter.yaml"}) {
+            const std::filesystem::path src = std::filesystem::path(KESTREL_SOURCE_DIR) / f;
+            std::filesystem::copy_file(src, root / src.filename(), std::filesystem::copy_options::overwrite_existing);
+        }
+        return root;
+    }
+
+    struct Outcome {
+        bool stood      = false;  ///< upright at the deadline and still upright 1 s later
+        double deadline = 0.0;    ///< s after the task: the scripts' length + 1 s
+        double z        = 0.0;    ///< m, torso height at the deadline
+        double zz       = 0.0;    ///< world z of the torso z axis at the deadline (1 = upright)
+        double z_after  = 0.0;    ///< m, 1 s later
+        double zz_after = 0.0;
+        std::vector<std::string> stability;  ///< Stability states emitted, in order
+        std::vector<std::string> events;     ///< "stability X at t", "play Script at t" (t: s after the task)
+    };
+
+    /// Lays the NUgus down (seeded heading, tilt and joint pose), runs GetUp and measures the ground truth.
+    inline Outcome get_up(Lying lying, std::uint64_t seed) {
+        std::mt19937_64 rng(seed);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+
+        // lying pose: front = torso x down, back = x up, left side = y down, right side = y up
+        Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+        switch (lying) {
+            case Lying::FRONT:
+                R = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+                break;
+            case Lying::BACK:
+                R = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+                break;
+            case Lying::LEFT_SIDE:
+                R = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+                break;
+            case Lying::RIGHT_SIDE:
+                R = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+                break;
+        }
+        Eigen::Isometry3d Hft = Eigen::Isometry3d::Identity();
+        Hft.linear()          = (Eigen::AngleAxisd(M_PI * u(rng), Eigen::Vector3d::UnitZ()) *
+                        Eigen::AngleAxisd(0.15 * u(rng), Eigen::Vector3d::UnitX()) *
+                        Eigen::AngleAxisd(0.15 * u(rng), Eigen::Vector3d::UnitY()))
+                           .toRotationMatrix() *
+                       R;
+        Hft.translation() = Eigen::Vector3d(-1.0, -2.2, 0.15);
+        std::vector<double> q(nugus::SERVO_COUNT, 0.0);
+        q[nugus::index(nugus::ServoID::R_SHOULDER_PITCH)] = 1.7;
+        q[nugus::index(nugus::ServoID::L_SHOULDER_PITCH)] = 1.7;
+        for (double& a : q) {
+            a += 0.1 * u(rng);
+        }
+
+        sim::WorldDescription w;
+        w.robot = sim::nugus_robot();
+        w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(-1.0, -2.2, 0.0), q});
+        w.ball_position = Eigen::Vector3d(0.0, 2.5, w.ball.radius);
+        w.seed          = seed;
+        sim::World world(w);
+        world.place_robot(0, Hft, q);
+
+        Outcome out;
+        PowerPlant plant(PowerPlant::stepped());
+        plant.extension<ConfigurationService>().set_layers(ConfigurationLayers{config_root(), "", "", "", 200ms});
+        plant.install<director::Director>();
+        plant.install<platform::Simulator>(world, 0, nullptr);
+        plant.install<input::SensorFilter>();
+        plant.install<actuation::Servos>();
+        plant.install<actuation::Script>();
+        plant.install<GetUp>();
+        plant.install<Faller>(out.stability, out.events);
+        plant.start();
+        // until the task arrives nobody commands the servos: hold the lying pose
+        world.set_servo_positions(0, q);
+        platform::Lockstep lockstep(world);
+        lockstep.add(plant);
+
+        for (const std::string& s : scripts_for(lying)) {
+            out.deadline += script_length(s);
+        }
+        out.deadline += 1.0;
+        lockstep.run_for(std::chrono::duration<double>(Faller::START).count() + out.deadline);
+        const Eigen::Isometry3d at = world.Hft(0);
+        out.z                      = at.translation().z();
+        out.zz                     = at.linear()(2, 2);
+        lockstep.run_for(1.0);
+        const Eigen::Isometry3d later = world.Hft(0);
+        out.z_after                   = later.translation().z();
+        out.zz_after                  = later.linear()(2, 2);
+        out.stood                     = out.zz > 0.9 && out.z > 0.38 && out.zz_after > 0.9 && out.z_after > 0.38;
+        return out;
+    }
+
+    inline std::string describe(Lying lying, std::uint64_t seed, const Outcome& o) {
+        std::ostringstream s;
+        s << name(lying) << " seed " << seed << ": " << (o.stood ? "stood" : "did not stand") << " (at " << o.deadline
+          << " s: torso " << o.z << " m high, z axis up " << o.zz << "; 1 s later " << o.z_after << " m, " << o.zz_after
+          << ");";
+        for (const auto& e : o.events) {
+            s << "\n  " << e;
+        }
+        return s.str();
+    }
+
+}  // namespace kestrel::module::skill::test

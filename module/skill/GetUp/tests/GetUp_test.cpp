@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: MIT
+// GetUp through the Director on the simulated NUgus (Simulator, SensorFilter, Servos, Script, GetUp in one stepped
+// plant), laid on its front, back or a side with a seeded heading, tilt and joint pose: GetUp reports FALLEN,
+// plays the script for the way the torso lies (a side: RollToFront first, then the script for where the roll
+// ended), reports STANDING once the last script has played (not before) and is Done. Whether the robot ends up
+// standing is printed: the get-up scripts are not tuned yet (docs/motion.md), so it is not asserted here.
+#include <algorithm>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "GetUpScenario.hpp"
+
+namespace kestrel::module::skill {
+    namespace {
+
+        using test::Lying;
+
+        /// The time in an event "... at t".
+        double time_of(const std::string& event) {
+            return std::stod(event.substr(event.rfind(' ') + 1));
+        }
+
+        class GetUpCase : public ::testing::TestWithParam<Lying> {};
+
+        TEST_P(GetUpCase, PlaysTheScriptForHowItLiesThenReportsStanding) {
+            const test::Outcome out = test::get_up(GetParam(), 1);
+            const std::string what  = test::describe(GetParam(), 1, out);
+            std::cout << what << "\n";
+
+            // the scripts played, in order, and GetUp's FALLEN before and STANDING after them
+            std::vector<std::string> played;
+            double last_script_start = -1.0;
+            for (const auto& e : out.events) {
+                if (e.rfind("play ", 0) == 0) {
+                    played.push_back(e.substr(5, e.find(' ', 5) - 5));
+                    last_script_start = time_of(e);
+                }
+            }
+            ASSERT_FALSE(played.empty()) << what;
+            if (GetParam() == Lying::FRONT) {
+                EXPECT_EQ(played, std::vector<std::string>{"StandUpFront"}) << what;
+            } else if (GetParam() == Lying::BACK) {
+                EXPECT_EQ(played, std::vector<std::string>{"StandUpBack"}) << what;
+            } else {
+                ASSERT_EQ(played.size(), 2U) << what;
+                EXPECT_EQ(played[0], "RollToFront") << what;
+                EXPECT_NE(played[1], "RollToFront") << what;
+            }
+            const auto fallen = std::find_if(out.events.begin(), out.events.end(), [](const std::string& e) {
+                return e.rfind("stability FALLEN", 0) == 0;
+            });
+            ASSERT_NE(fallen, out.events.end()) << what;
+            EXPECT_LE(time_of(*fallen), 0.02) << what;
+            ASSERT_FALSE(out.stability.empty());
+            EXPECT_EQ(out.stability.back(), "STANDING") << what;
+            // STANDING only once the last script has run its full length
+            const auto standing = std::find_if(out.events.rbegin(), out.events.rend(), [](const std::string& e) {
+                return e.rfind("stability STANDING", 0) == 0;
+            });
+            ASSERT_NE(standing, out.events.rend()) << what;
+            EXPECT_GE(time_of(*standing) - last_script_start, test::script_length(played.back()) - 0.011) << what;
+        }
+
+        INSTANTIATE_TEST_SUITE_P(Lyings,
+                                 GetUpCase,
+                                 ::testing::Values(Lying::FRONT, Lying::BACK, Lying::LEFT_SIDE, Lying::RIGHT_SIDE),
+                                 [](const auto& p) { return std::string(test::name(p.param)); });
+
+    }  // namespace
+}  // namespace kestrel::module::skill

@@ -1,0 +1,114 @@
+# SPDX-License-Identifier: MIT
+# StandUpFront, FIRST DRAFT, NOT TUNED: does not lift the simulated NUgus yet (docs/motion.md). Straight arms down,
+# fold the legs under the hips, push back over the feet, squat, stand (the Stand pose).
+frames:
+  - duration: 0.6
+    targets:
+      - { servo: R_SHOULDER_PITCH, position: 0.0000, gain: 1.0 }
+      - { servo: L_SHOULDER_PITCH, position: 0.0000, gain: 1.0 }
+      - { servo: R_SHOULDER_ROLL, position: -0.1500, gain: 1.0 }
+      - { servo: L_SHOULDER_ROLL, position: 0.1500, gain: 1.0 }
+      - { servo: R_ELBOW, position: 0.0000, gain: 1.0 }
+      - { servo: L_ELBOW, position: 0.0000, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: -0.0000, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: 0.0000, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: -0.0000, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: 0.0000, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: 0.0000, gain: 1.0 }
+      - { servo: R_KNEE, position: 0.0000, gain: 1.0 }
+      - { servo: L_KNEE, position: 0.0000, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: 0.0000, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: 0.0000, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.0000, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: -0.0000, gain: 1.0 }
+      - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
+  - duration: 0.8
+    targets:
+      - { servo: R_SHOULDER_PITCH, position: -0.2000, gain: 1.0 }
+      - { servo: L_SHOULDER_PITCH, position: -0.2000, gain: 1.0 }
+      - { servo: R_SHOULDER_ROLL, position: -0.1500, gain: 1.0 }
+      - { servo: L_SHOULDER_ROLL, position: 0.1500, gain: 1.0 }
+      - { servo: R_ELBOW, position: 0.0000, gain: 1.0 }
+      - { servo: L_ELBOW, position: 0.0000, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: -0.0000, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.1000, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: 0.1000, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -2.0000, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: -2.0000, gain: 1.0 }
+      - { servo: R_KNEE, position: 2.4000, gain: 1.0 }
+      - { servo: L_KNEE, position: 2.4000, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -1.0000, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -1.0000, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.1000, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: -0.1000, gain: 1.0 }
+      - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
+  - duration: 0.8
+    targets:
+      - { servo: R_SHOULDER_PITCH, position: -0.8000, gain: 1.0 }
+      - { servo: L_SHOULDER_PITCH, position: -0.8000, gain: 1.0 }
+      - { servo: R_SHOULDER_ROLL, position: -0.1500, gain: 1.0 }
+      - { servo: L_SHOULDER_ROLL, position: 0.1500, gain: 1.0 }
+      - { servo: R_ELBOW, position: 0.0000, gain: 1.0 }
+      - { servo: L_ELBOW, position: 0.0000, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: -0.0000, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.1000, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: 0.1000, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -2.3000, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: -2.3000, gain: 1.0 }
+      - { servo: R_KNEE, position: 2.6000, gain: 1.0 }
+      - { servo: L_KNEE, position: 2.6000, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -1.2000, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -1.2000, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.1000, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: -0.1000, gain: 1.0 }
+      - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
+  - duration: 1.0
+    targets:
+      - { servo: R_SHOULDER_PITCH, position: 0.5000, gain: 1.0 }
+      - { servo: L_SHOULDER_PITCH, position: 0.5000, gain: 1.0 }
+      - { servo: R_SHOULDER_ROLL, position: -0.2000, gain: 1.0 }
+      - { servo: L_SHOULDER_ROLL, position: 0.2000, gain: 1.0 }
+      - { servo: R_ELBOW, position: -0.5000, gain: 1.0 }
+      - { servo: L_ELBOW, position: -0.5000, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: -0.0000, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.1000, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: 0.1000, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.9000, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: -1.9000, gain: 1.0 }
+      - { servo: R_KNEE, position: 2.5000, gain: 1.0 }
+      - { servo: L_KNEE, position: 2.5000, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -1.0000, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -1.0000, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.1000, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: -0.1000, gain: 1.0 }
+      - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
+  - duration: 1.0
+    targets:
+      - { servo: R_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
+      - { servo: L_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
+      - { servo: R_SHOULDER_ROLL, position: -0.2000, gain: 1.0 }
+      - { servo: L_SHOULDER_ROLL, position: 0.2000, gain: 1.0 }
+      - { servo: R_ELBOW, position: -0.7000, gain: 1.0 }
+      - { servo: L_ELBOW, position: -0.7000, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: -0.0690, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: 0.0690, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.2211, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: 0.2211, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.0406, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: -1.0406, gain: 1.0 }
+      - { servo: R_KNEE, position: 1.2645, gain: 1.0 }
+      - { servo: L_KNEE, position: 1.2645, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -0.5293, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -0.5293, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.2315, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: -0.2315, gain: 1.0 }
+      - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
