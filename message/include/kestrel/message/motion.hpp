@@ -45,6 +45,16 @@ namespace kestrel::message::motion {
         double torque   = 1.0;  ///< fraction [0, 1]; 0 = limp
     };
 
+    /// Actuation task: one servo (ID = ServoID index 0..19) moves to `position`, arriving `goal_time` after the
+    /// task starts, then holds; provided by actuation/Servo, Done once the goal time has passed.
+    template <int ID>
+    struct Servo {
+        double position  = 0.0;  ///< rad, joint angle to reach
+        double gain      = 1.0;  ///< fraction [0, 1] of the nominal position gain
+        double torque    = 1.0;  ///< fraction [0, 1]; 0 = limp
+        double goal_time = 0.0;  ///< s after the task starts; 0 = at once
+    };
+
     /// Actuation task: the body's servos (legs and arms) at once; provided by actuation/Servos.
     struct BodyServos {
         std::vector<ServoCommand> commands;  ///< (n) any subset of the servos
