@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace kestrel::message::motion {
 
@@ -53,6 +54,20 @@ namespace kestrel::message::motion {
         double gain      = 1.0;  ///< fraction [0, 1] of the nominal position gain
         double torque    = 1.0;  ///< fraction [0, 1]; 0 = limp
         double goal_time = 0.0;  ///< s after the task starts; 0 = at once
+    };
+
+    /// Actuation task: both soles at poses in the torso frame, through the leg IK; provided by actuation/LegIK.
+    struct LegIK {
+        Eigen::Isometry3d Htl = Eigen::Isometry3d::Identity();  ///< left sole {l} in the torso frame {t}
+        Eigen::Isometry3d Htr = Eigen::Isometry3d::Identity();  ///< right sole {r} in the torso frame {t}
+        double gain           = 1.0;                            ///< fraction [0, 1] of the nominal position gain
+    };
+
+    /// Actuation task: the head camera's optical axis along a direction in the torso frame, through the head IK;
+    /// provided by actuation/HeadIK.
+    struct HeadIK {
+        Eigen::Vector3d uPCt = Eigen::Vector3d::UnitX();  ///< unit direction to look along, torso frame {t}
+        double gain          = 1.0;                       ///< fraction [0, 1] of the nominal position gain
     };
 
     /// Actuation task: the body's servos (legs and arms) at once; provided by actuation/Servos.

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+#include "LegIK.hpp"
+
+#include <array>
+#include <string_view>
+#include <vector>
+
+#include "kestrel/kinematics/RobotModel.hpp"
+#include "kestrel/kinematics/UrdfParser.hpp"
+#include "kestrel/message/motion.hpp"
+#include "kestrel/nugus/RobotFiles.hpp"
+#include "kestrel/nugus/ServoTable.hpp"
+#include "kestrel/walk/LegSolver.hpp"
+
+namespace kestrel::module::actuation {
+
+    using message::motion::BodyServos;
+    using LegTask = message::motion::LegIK;
+
+    namespace {
+        std::array<std::string_view, nugus::SERVO_COUNT> servo_joints() {
+            std::array<std::string_view, nugus::SERVO_COUNT> joints{};
+            for (std::size_t i = 0; i < joints.size(); ++i) {
+                joints[i] = nugus::SERVO_TABLE[i].joint;
+            }
+            return joints;
+        }
+        bool is_leg(nugus::ServoID id) {
+            return nugus::index(id) >= nugus::index(nugus::ServoID::R_HIP_YAW) &&
+                   nugus::index(id) <= nugus::index(nugus::ServoID::L_ANKLE_ROLL);
+        }
+    }  // namespace
+
+    struct LegIK::State {
+        State() : model(kinematics::parse_urdf_file(nugus::robot_files().urdf)), legs(model, servo_joints()) {}
+        kinematics::RobotModel model;
+        walk::LegSolver legs;
+        std::vector<double> q = std::vector<double>(nugus::SERVO_COUNT, 0.0);  ///< rad, servo order
+    };
+
+    LegIK::LegIK(Environment environment)
+        : BehaviourReactor(std::move(environment)), state_(std::make_shared<State>()) {
+        auto state = state_;
+        on<Provide<LegTask>, Needs<BodyServos>>().then("legs", [this, state](const LegTask& task) {
+            State& s = *state;
+            // both legs' joints for the sole targets; an unreachable target gives the closest reachable pose
+            const walk::LegSolution solution = s.legs.solve(task.Htl, task.Htr, s.q);
+            if (!solution.converged) {
+                log<WARN>("leg IK did not reach the sole targets; error", solution.error, "m");
+            }
+            auto body = std::make_unique<BodyServos>();
+            for (std::size_t i = 0; i < s.q.size(); ++i) {
+                if (is_leg(static_cast<nugus::ServoID>(i))) {
+                    body->commands.push_back({static_cast<int>(i), s.q[i], task.gain, 1.0});
+                }
+            }
+            emit<Task>(std::move(body));
+        });
+    }
+
+}  // namespace kestrel::module::actuation
