@@ -1,93 +1,94 @@
 # SPDX-License-Identifier: MIT
-# StandUpBack, FIRST DRAFT, NOT TUNED: does not lift the simulated NUgus yet (docs/motion.md). Arms prop behind,
-# feet drawn under the hips, arms sweep towards the feet to sit up, squat, stand (the Stand pose).
+# StandUpBack for the simulated NUgus: arms swing behind and push while the legs draw in, sit up over the feet,
+# squat (hips -1.8, knees at the limit), rise through a half squat to the Stand pose. The first three frames come from
+# a seeded cross-entropy search in the simulator (lib/sim), the squat and rise were then set by hand for robustness.
 frames:
-  - duration: 0.6
+  - duration: 0.39
     targets:
-      - { servo: R_SHOULDER_PITCH, position: 3.0000, gain: 1.0 }
-      - { servo: L_SHOULDER_PITCH, position: 3.0000, gain: 1.0 }
+      - { servo: R_SHOULDER_PITCH, position: 3.1400, gain: 1.0 }
+      - { servo: L_SHOULDER_PITCH, position: 3.1400, gain: 1.0 }
       - { servo: R_SHOULDER_ROLL, position: -0.1500, gain: 1.0 }
       - { servo: L_SHOULDER_ROLL, position: 0.1500, gain: 1.0 }
-      - { servo: R_ELBOW, position: 0.0000, gain: 1.0 }
-      - { servo: L_ELBOW, position: 0.0000, gain: 1.0 }
+      - { servo: R_ELBOW, position: -2.2001, gain: 1.0 }
+      - { servo: L_ELBOW, position: -2.2001, gain: 1.0 }
       - { servo: R_HIP_YAW, position: 0.0000, gain: 1.0 }
       - { servo: L_HIP_YAW, position: -0.0000, gain: 1.0 }
-      - { servo: R_HIP_ROLL, position: 0.0000, gain: 1.0 }
-      - { servo: L_HIP_ROLL, position: -0.0000, gain: 1.0 }
-      - { servo: R_HIP_PITCH, position: -2.2000, gain: 1.0 }
-      - { servo: L_HIP_PITCH, position: -2.2000, gain: 1.0 }
-      - { servo: R_KNEE, position: 2.6000, gain: 1.0 }
-      - { servo: L_KNEE, position: 2.6000, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: -1.2000, gain: 1.0 }
-      - { servo: L_ANKLE_PITCH, position: -1.2000, gain: 1.0 }
-      - { servo: R_ANKLE_ROLL, position: 0.0000, gain: 1.0 }
-      - { servo: L_ANKLE_ROLL, position: -0.0000, gain: 1.0 }
-      - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
-      - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
-  - duration: 0.8
-    targets:
-      - { servo: R_SHOULDER_PITCH, position: 2.0000, gain: 1.0 }
-      - { servo: L_SHOULDER_PITCH, position: 2.0000, gain: 1.0 }
-      - { servo: R_SHOULDER_ROLL, position: -0.1500, gain: 1.0 }
-      - { servo: L_SHOULDER_ROLL, position: 0.1500, gain: 1.0 }
-      - { servo: R_ELBOW, position: 0.0000, gain: 1.0 }
-      - { servo: L_ELBOW, position: 0.0000, gain: 1.0 }
-      - { servo: R_HIP_YAW, position: 0.0000, gain: 1.0 }
-      - { servo: L_HIP_YAW, position: -0.0000, gain: 1.0 }
-      - { servo: R_HIP_ROLL, position: -0.1000, gain: 1.0 }
-      - { servo: L_HIP_ROLL, position: 0.1000, gain: 1.0 }
-      - { servo: R_HIP_PITCH, position: -2.2000, gain: 1.0 }
-      - { servo: L_HIP_PITCH, position: -2.2000, gain: 1.0 }
-      - { servo: R_KNEE, position: 2.6000, gain: 1.0 }
-      - { servo: L_KNEE, position: 2.6000, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: -1.2000, gain: 1.0 }
-      - { servo: L_ANKLE_PITCH, position: -1.2000, gain: 1.0 }
-      - { servo: R_ANKLE_ROLL, position: 0.1000, gain: 1.0 }
-      - { servo: L_ANKLE_ROLL, position: -0.1000, gain: 1.0 }
-      - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
-      - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
-  - duration: 0.8
-    targets:
-      - { servo: R_SHOULDER_PITCH, position: 1.2000, gain: 1.0 }
-      - { servo: L_SHOULDER_PITCH, position: 1.2000, gain: 1.0 }
-      - { servo: R_SHOULDER_ROLL, position: -0.1500, gain: 1.0 }
-      - { servo: L_SHOULDER_ROLL, position: 0.1500, gain: 1.0 }
-      - { servo: R_ELBOW, position: 0.0000, gain: 1.0 }
-      - { servo: L_ELBOW, position: 0.0000, gain: 1.0 }
-      - { servo: R_HIP_YAW, position: 0.0000, gain: 1.0 }
-      - { servo: L_HIP_YAW, position: -0.0000, gain: 1.0 }
-      - { servo: R_HIP_ROLL, position: -0.1000, gain: 1.0 }
-      - { servo: L_HIP_ROLL, position: 0.1000, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.0500, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: 0.0500, gain: 1.0 }
       - { servo: R_HIP_PITCH, position: -2.4000, gain: 1.0 }
       - { servo: L_HIP_PITCH, position: -2.4000, gain: 1.0 }
-      - { servo: R_KNEE, position: 2.6000, gain: 1.0 }
-      - { servo: L_KNEE, position: 2.6000, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: -1.2000, gain: 1.0 }
-      - { servo: L_ANKLE_PITCH, position: -1.2000, gain: 1.0 }
-      - { servo: R_ANKLE_ROLL, position: 0.1000, gain: 1.0 }
-      - { servo: L_ANKLE_ROLL, position: -0.1000, gain: 1.0 }
+      - { servo: R_KNEE, position: 0.8887, gain: 1.0 }
+      - { servo: L_KNEE, position: 0.8887, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -0.8523, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -0.8523, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.0500, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: -0.0500, gain: 1.0 }
       - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
       - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
-  - duration: 1.0
+  - duration: 1.31
     targets:
-      - { servo: R_SHOULDER_PITCH, position: 0.5000, gain: 1.0 }
-      - { servo: L_SHOULDER_PITCH, position: 0.5000, gain: 1.0 }
-      - { servo: R_SHOULDER_ROLL, position: -0.2000, gain: 1.0 }
-      - { servo: L_SHOULDER_ROLL, position: 0.2000, gain: 1.0 }
-      - { servo: R_ELBOW, position: -0.5000, gain: 1.0 }
-      - { servo: L_ELBOW, position: -0.5000, gain: 1.0 }
+      - { servo: R_SHOULDER_PITCH, position: 2.4941, gain: 1.0 }
+      - { servo: L_SHOULDER_PITCH, position: 2.4941, gain: 1.0 }
+      - { servo: R_SHOULDER_ROLL, position: -0.1500, gain: 1.0 }
+      - { servo: L_SHOULDER_ROLL, position: 0.1500, gain: 1.0 }
+      - { servo: R_ELBOW, position: 0.0000, gain: 1.0 }
+      - { servo: L_ELBOW, position: 0.0000, gain: 1.0 }
       - { servo: R_HIP_YAW, position: 0.0000, gain: 1.0 }
       - { servo: L_HIP_YAW, position: -0.0000, gain: 1.0 }
-      - { servo: R_HIP_ROLL, position: -0.1000, gain: 1.0 }
-      - { servo: L_HIP_ROLL, position: 0.1000, gain: 1.0 }
-      - { servo: R_HIP_PITCH, position: -1.9000, gain: 1.0 }
-      - { servo: L_HIP_PITCH, position: -1.9000, gain: 1.0 }
-      - { servo: R_KNEE, position: 2.5000, gain: 1.0 }
-      - { servo: L_KNEE, position: 2.5000, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: -1.0000, gain: 1.0 }
-      - { servo: L_ANKLE_PITCH, position: -1.0000, gain: 1.0 }
-      - { servo: R_ANKLE_ROLL, position: 0.1000, gain: 1.0 }
-      - { servo: L_ANKLE_ROLL, position: -0.1000, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.0500, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: 0.0500, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -2.4000, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: -2.4000, gain: 1.0 }
+      - { servo: R_KNEE, position: 2.7000, gain: 1.0 }
+      - { servo: L_KNEE, position: 2.7000, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: 0.1100, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: 0.1100, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.0500, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: -0.0500, gain: 1.0 }
+      - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
+  - duration: 0.6
+    targets:
+      - { servo: R_SHOULDER_PITCH, position: 1.1255, gain: 1.0 }
+      - { servo: L_SHOULDER_PITCH, position: 1.1255, gain: 1.0 }
+      - { servo: R_SHOULDER_ROLL, position: -0.1500, gain: 1.0 }
+      - { servo: L_SHOULDER_ROLL, position: 0.1500, gain: 1.0 }
+      - { servo: R_ELBOW, position: -0.8878, gain: 1.0 }
+      - { servo: L_ELBOW, position: -0.8878, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: -0.0000, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.0500, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: 0.0500, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.8000, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: -1.8000, gain: 1.0 }
+      - { servo: R_KNEE, position: 2.7000, gain: 1.0 }
+      - { servo: L_KNEE, position: 2.7000, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -1.2000, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -1.2000, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.0500, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: -0.0500, gain: 1.0 }
+      - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
+  - duration: 0.8
+    targets:
+      - { servo: R_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
+      - { servo: L_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
+      - { servo: R_SHOULDER_ROLL, position: -0.2000, gain: 1.0 }
+      - { servo: L_SHOULDER_ROLL, position: 0.2000, gain: 1.0 }
+      - { servo: R_ELBOW, position: -0.7000, gain: 1.0 }
+      - { servo: L_ELBOW, position: -0.7000, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: -0.0690, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: 0.0690, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.2211, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: 0.2211, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.2000, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: -1.2000, gain: 1.0 }
+      - { servo: R_KNEE, position: 1.8000, gain: 1.0 }
+      - { servo: L_KNEE, position: 1.8000, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -0.9000, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -0.9000, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.2315, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: -0.2315, gain: 1.0 }
       - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
       - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
   - duration: 1.0

@@ -2,8 +2,9 @@
 // GetUp through the Director on the simulated NUgus (Simulator, SensorFilter, Servos, Script, GetUp in one stepped
 // plant), laid on its front, back or a side with a seeded heading, tilt and joint pose: GetUp reports FALLEN,
 // plays the script for the way the torso lies (a side: RollToFront first, then the script for where the roll
-// ended), reports STANDING once the last script has played (not before) and is Done. Whether the robot ends up
-// standing is printed: the get-up scripts are not tuned yet (docs/motion.md), so it is not asserted here.
+// ended), reports STANDING once the last script has played (not before) and is Done. From the back the robot must
+// stand within the script's length + 1 s; StandUpFront and RollToFront are not tuned yet (docs/motion.md), so for
+// the front and the sides where the torso ends is printed, not asserted.
 #include <algorithm>
 #include <iostream>
 #include <string>
