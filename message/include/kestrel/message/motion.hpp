@@ -4,9 +4,11 @@
 /// Motion tasks (Director tasks of the skill and actuation layers) and the walk's state.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace kestrel::message::motion {
 
@@ -26,12 +28,46 @@ namespace kestrel::message::motion {
         bool is_point          = false;                     ///< true: target is a point; false: a direction
     };
 
+    /// Actuation task: play a keyframe script (robot/nugus/scripts/<name>.yaml) on the body from the joints'
+    /// current angles; provided by actuation/Script, Done when the script has played.
+    struct PlayScript {
+        std::string name;                ///< script name, the file's stem (e.g. "StandUpFront")
+        double duration_modifier = 1.0;  ///< scales every frame's duration (< 1 plays faster), > 0
+    };
+
+    /// Skill task: get up from lying on the front, the back or a side; provided by skill/GetUp.
+    struct GetUp {};
+
     /// One servo's command.
     struct ServoCommand {
         int id          = 0;    ///< servo index (ServoID)
         double position = 0.0;  ///< rad
         double gain     = 1.0;  ///< fraction [0, 1] of the nominal position gain
         double torque   = 1.0;  ///< fraction [0, 1]; 0 = limp
+    };
+
+    /// Actuation task: one servo (ID = ServoID index 0..19) moves to `position`, arriving `goal_time` after the
+    /// task starts, then holds; provided by actuation/Servo, Done once the goal time has passed.
+    template <int ID>
+    struct Servo {
+        double position  = 0.0;  ///< rad, joint angle to reach
+        double gain      = 1.0;  ///< fraction [0, 1] of the nominal position gain
+        double torque    = 1.0;  ///< fraction [0, 1]; 0 = limp
+        double goal_time = 0.0;  ///< s after the task starts; 0 = at once
+    };
+
+    /// Actuation task: both soles at poses in the torso frame, through the leg IK; provided by actuation/LegIK.
+    struct LegIK {
+        Eigen::Isometry3d Htl = Eigen::Isometry3d::Identity();  ///< left sole {l} in the torso frame {t}
+        Eigen::Isometry3d Htr = Eigen::Isometry3d::Identity();  ///< right sole {r} in the torso frame {t}
+        double gain           = 1.0;                            ///< fraction [0, 1] of the nominal position gain
+    };
+
+    /// Actuation task: the head camera's optical axis along a direction in the torso frame, through the head IK;
+    /// provided by actuation/HeadIK.
+    struct HeadIK {
+        Eigen::Vector3d uPCt = Eigen::Vector3d::UnitX();  ///< unit direction to look along, torso frame {t}
+        double gain          = 1.0;                       ///< fraction [0, 1] of the nominal position gain
     };
 
     /// Actuation task: the body's servos (legs and arms) at once; provided by actuation/Servos.
