@@ -14,9 +14,13 @@ namespace kestrel::module::skill {
     using message::motion::PlayScript;
     using GetUpTask = message::motion::GetUp;
 
+    /// rolls towards the back before a get-up is given up (the sensor filter asks again while FALLEN)
+    constexpr int MAX_ROLLS = 3;
+
     struct GetUp::State {
         Eigen::Matrix3d Rwt = Eigen::Matrix3d::Identity();  ///< torso in world, latest
-        bool rolling        = false;                        ///< the current script is the roll off a side
+        bool rolling        = false;                        ///< the current script is a roll towards the back
+        int rolls           = 0;                            ///< rolls played for this task
     };
 
     GetUp::GetUp(Environment environment)
@@ -38,6 +42,7 @@ namespace kestrel::module::skill {
             }
             if (reason == RunReason::NEW_TASK) {
                 emit(std::make_unique<Stability>(Stability::FALLEN));
+                s.rolls = 0;
             }
 
             // the script for the way the torso lies now (after a roll: where the roll ended)
@@ -45,14 +50,14 @@ namespace kestrel::module::skill {
             std::string name;
             switch (lying) {
                 case filter::Lying::FRONT:
-                    name = "StandUpFront";
+                    name = "RollToBack";
                     break;
                 case filter::Lying::BACK:
                     name = "StandUpBack";
                     break;
                 case filter::Lying::LEFT_SIDE:
                 case filter::Lying::RIGHT_SIDE:
-                    name = s.rolling ? "StandUpFront" : "RollToFront";
+                    name = "RollSideToBack";
                     break;
                 case filter::Lying::UPRIGHT:
                     name = "Stand";
@@ -61,7 +66,13 @@ namespace kestrel::module::skill {
                     name = "Relax";
                     break;
             }
-            s.rolling = name == "RollToFront";
+            // only the back script stands up: roll until on the back, but give up after a few tries
+            s.rolling = name == "RollToBack" || name == "RollSideToBack";
+            if (s.rolling && ++s.rolls > MAX_ROLLS) {
+                log<WARN>("still", filter::to_string(lying), "after", MAX_ROLLS, "rolls: giving up this get-up");
+                emit<Task>(std::make_unique<director::Done>());
+                return;
+            }
             log<INFO>("lying", filter::to_string(lying), "->", name);
             emit<Task>(std::make_unique<PlayScript>(PlayScript{name, 1.0}));
         });

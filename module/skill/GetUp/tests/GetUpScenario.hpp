@@ -2,6 +2,7 @@
 #pragma once
 // The get-up scenario of GetUp_test: lay the simulated NUgus down, run GetUp through the Director, measure.
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -62,11 +63,11 @@ namespace kestrel::module::skill::test {
     inline std::vector<std::string> scripts_for(Lying l) {
         switch (l) {
             case Lying::FRONT:
-                return {"StandUpFront"};
+                return {"RollToBack", "StandUpBack"};
             case Lying::BACK:
                 return {"StandUpBack"};
             default:
-                return {"RollToFront", "StandUpFront"};
+                return {"RollSideToBack", "StandUpBack"};
         }
     }
 
@@ -124,6 +125,7 @@ namespace kestrel::module::skill::test {
         double zz_after = 0.0;
         std::vector<std::string> stability;  ///< Stability states emitted, in order
         std::vector<std::string> events;     ///< "stability X at t", "play Script at t" (t: s after the task)
+        std::vector<std::string> trace;      ///< every 0.25 s: torso height and the world z of its x, y, z axes
     };
 
     /// Lays the NUgus down (seeded heading, tilt and joint pose), runs GetUp and measures the ground truth.
@@ -189,7 +191,17 @@ namespace kestrel::module::skill::test {
             out.deadline += script_length(s);
         }
         out.deadline += 1.0;
-        lockstep.run_for(std::chrono::duration<double>(Faller::START).count() + out.deadline);
+        lockstep.run_for(std::chrono::duration<double>(Faller::START).count());
+        for (double t = 0.0; t < out.deadline - 1e-9;) {
+            const double dt = std::min(0.25, out.deadline - t);
+            lockstep.run_for(dt);
+            t += dt;
+            const Eigen::Isometry3d H = world.Hft(0);
+            std::ostringstream line;
+            line << "t " << t << ": torso " << H.translation().z() << " m, axes up x " << H.linear()(2, 0) << " y "
+                 << H.linear()(2, 1) << " z " << H.linear()(2, 2);
+            out.trace.push_back(line.str());
+        }
         const Eigen::Isometry3d at = world.Hft(0);
         out.z                      = at.translation().z();
         out.zz                     = at.linear()(2, 2);
@@ -208,6 +220,11 @@ namespace kestrel::module::skill::test {
           << ");";
         for (const auto& e : o.events) {
             s << "\n  " << e;
+        }
+        if (!o.stood) {
+            for (const auto& e : o.trace) {
+                s << "\n    " << e;
+            }
         }
         return s.str();
     }

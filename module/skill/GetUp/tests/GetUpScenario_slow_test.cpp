@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
-// The get-up test for the back: ten seeds (heading, tilt, joint pose and the simulator's seed); the NUgus
-// must stand within StandUpBack's length + 1 s, and still stand 1 s later, in at least 9 of 10. The front and side
-// cases join once StandUpFront is tuned (docs/motion.md).
+// The get-up test: ten seeds (heading, tilt, joint pose and the simulator's seed) from the front, the back
+// and each side; the NUgus must stand within the scripts' length + 1 s, and still stand 1 s later, in at least 9 of
+// 10 for each.
 #include <iostream>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -11,15 +12,23 @@
 namespace kestrel::module::skill {
     namespace {
 
-        TEST(GetUpSeeds, FromTheBackStandsInNineOfTenSeeds) {
+        class GetUpSeeds : public ::testing::TestWithParam<test::Lying> {};
+
+        TEST_P(GetUpSeeds, StandsInNineOfTenSeeds) {
             int stood = 0;
             for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-                const test::Outcome out = test::get_up(test::Lying::BACK, seed);
-                std::cout << test::describe(test::Lying::BACK, seed, out) << "\n";
+                const test::Outcome out = test::get_up(GetParam(), seed);
+                std::cout << test::describe(GetParam(), seed, out) << "\n";
                 stood += out.stood ? 1 : 0;
             }
             EXPECT_GE(stood, 9);
         }
+
+        INSTANTIATE_TEST_SUITE_P(
+            Lyings,
+            GetUpSeeds,
+            ::testing::Values(test::Lying::FRONT, test::Lying::BACK, test::Lying::LEFT_SIDE, test::Lying::RIGHT_SIDE),
+            [](const auto& p) { return std::string(test::name(p.param)); });
 
     }  // namespace
 }  // namespace kestrel::module::skill

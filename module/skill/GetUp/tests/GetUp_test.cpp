@@ -1,10 +1,8 @@
 // SPDX-License-Identifier: MIT
 // GetUp through the Director on the simulated NUgus (Simulator, SensorFilter, Servos, Script, GetUp in one stepped
 // plant), laid on its front, back or a side with a seeded heading, tilt and joint pose: GetUp reports FALLEN,
-// plays the script for the way the torso lies (a side: RollToFront first, then the script for where the roll
-// ended), reports STANDING once the last script has played (not before) and is Done. From the back the robot must
-// stand within the script's length + 1 s; StandUpFront and RollToFront are not tuned yet (docs/motion.md), so for
-// the front and the sides where the torso ends is printed, not asserted.
+// rolls onto the back (front: RollToBack, a side: RollSideToBack), plays StandUpBack, reports STANDING once the
+// last script has played (not before) and is Done; the robot must stand within the scripts' length + 1 s.
 #include <algorithm>
 #include <iostream>
 #include <string>
@@ -40,16 +38,15 @@ namespace kestrel::module::skill {
                     last_script_start = time_of(e);
                 }
             }
-            ASSERT_FALSE(played.empty()) << what;
-            if (GetParam() == Lying::FRONT) {
-                EXPECT_EQ(played, std::vector<std::string>{"StandUpFront"}) << what;
-            } else if (GetParam() == Lying::BACK) {
-                EXPECT_EQ(played, std::vector<std::string>{"StandUpBack"}) << what;
-            } else {
-                ASSERT_EQ(played.size(), 2U) << what;
-                EXPECT_EQ(played[0], "RollToFront") << what;
-                EXPECT_NE(played[1], "RollToFront") << what;
+            // the rolls and then StandUpBack; RollToBack may end on a side, then RollSideToBack follows (the
+            // deadline below still counts RollToBack and StandUpBack only)
+            std::vector<std::string> expected = test::scripts_for(GetParam());
+            if (GetParam() == Lying::FRONT && played.size() == 3) {
+                expected.insert(expected.begin() + 1, "RollSideToBack");
             }
+            EXPECT_EQ(played, expected) << what;
+            // the robot stands within the scripts' length + 1 s and still stands 1 s later
+            EXPECT_TRUE(out.stood) << what;
             const auto fallen = std::find_if(out.events.begin(), out.events.end(), [](const std::string& e) {
                 return e.rfind("stability FALLEN", 0) == 0;
             });
