@@ -3,101 +3,101 @@
 frames:
   - duration: 1.0
     targets:
-      - { servo: R_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
       - { servo: L_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
-      - { servo: R_SHOULDER_ROLL, position: -0.2000, gain: 1.0 }
+      - { servo: R_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
       - { servo: L_SHOULDER_ROLL, position: 0.2000, gain: 1.0 }
-      - { servo: R_ELBOW, position: -0.7000, gain: 1.0 }
+      - { servo: R_SHOULDER_ROLL, position: -0.2000, gain: 1.0 }
       - { servo: L_ELBOW, position: -0.7000, gain: 1.0 }
-      - { servo: R_HIP_YAW, position: 0.0142, gain: 1.0 }
+      - { servo: R_ELBOW, position: -0.7000, gain: 1.0 }
       - { servo: L_HIP_YAW, position: 0.1733, gain: 1.0 }
-      - { servo: R_HIP_ROLL, position: 0.0462, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: 0.0142, gain: 1.0 }
       - { servo: L_HIP_ROLL, position: 0.5121, gain: 1.0 }
-      - { servo: R_HIP_PITCH, position: -1.2676, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: 0.0462, gain: 1.0 }
       - { servo: L_HIP_PITCH, position: -1.1268, gain: 1.0 }
-      - { servo: R_KNEE, position: 1.7642, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.2676, gain: 1.0 }
       - { servo: L_KNEE, position: 1.3649, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: -0.7947, gain: 1.0 }
+      - { servo: R_KNEE, position: 1.7642, gain: 1.0 }
       - { servo: L_ANKLE_PITCH, position: -0.5814, gain: 1.0 }
-      - { servo: R_ANKLE_ROLL, position: -0.0484, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -0.7947, gain: 1.0 }
       - { servo: L_ANKLE_ROLL, position: -0.5382, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: -0.0484, gain: 1.0 }
       - { servo: HEAD_YAW, position: -0.0000, gain: 1.0 }
       - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
-  - duration: 0.6
+  - duration: 0.947
     targets:
-      - { servo: R_HIP_YAW, position: 0.0142, gain: 1.0 }
       - { servo: L_HIP_YAW, position: 0.2225, gain: 1.0 }
-      - { servo: R_HIP_ROLL, position: 0.0462, gain: 1.0 }
-      - { servo: L_HIP_ROLL, position: 0.6234, gain: 1.0 }
-      - { servo: R_HIP_PITCH, position: -1.2676, gain: 1.0 }
-      - { servo: L_HIP_PITCH, position: -0.8995, gain: 1.0 }
-      - { servo: R_KNEE, position: 1.7642, gain: 1.0 }
-      - { servo: L_KNEE, position: 1.6435, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: -0.7947, gain: 1.0 }
-      - { servo: L_ANKLE_PITCH, position: -1.1136, gain: 1.0 }
-      - { servo: R_ANKLE_ROLL, position: -0.0484, gain: 1.0 }
-      - { servo: L_ANKLE_ROLL, position: -0.6569, gain: 1.0 }
-  - duration: 0.1
-    targets:
       - { servo: R_HIP_YAW, position: 0.0142, gain: 1.0 }
-      - { servo: L_HIP_YAW, position: 0.2318, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: 0.6234, gain: 1.0 }
       - { servo: R_HIP_ROLL, position: 0.0462, gain: 1.0 }
-      - { servo: L_HIP_ROLL, position: 0.6427, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: -0.3267, gain: 1.0 }
       - { servo: R_HIP_PITCH, position: -1.2676, gain: 1.0 }
-      - { servo: L_HIP_PITCH, position: -1.7922, gain: 1.0 }
+      - { servo: L_KNEE, position: 1.3971, gain: 1.0 }
       - { servo: R_KNEE, position: 1.7642, gain: 1.0 }
-      - { servo: L_KNEE, position: 1.3145, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -1.1136, gain: 1.0 }
       - { servo: R_ANKLE_PITCH, position: -0.7947, gain: 1.0 }
-      - { servo: L_ANKLE_PITCH, position: 0.1026, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: -0.6569, gain: 1.0 }
       - { servo: R_ANKLE_ROLL, position: -0.0484, gain: 1.0 }
+  - duration: 0.05
+    targets:
+      - { servo: L_HIP_YAW, position: 0.2318, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: 0.0142, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: 0.6427, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: 0.0462, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: -2.1538, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.2676, gain: 1.0 }
+      - { servo: L_KNEE, position: 2.1643, gain: 1.0 }
+      - { servo: R_KNEE, position: 1.7642, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -0.5794, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -0.7947, gain: 1.0 }
       - { servo: L_ANKLE_ROLL, position: -0.6776, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: -0.0484, gain: 1.0 }
   - duration: 0.8
     targets:
-      - { servo: R_HIP_YAW, position: 0.0142, gain: 1.0 }
       - { servo: L_HIP_YAW, position: 0.1984, gain: 1.0 }
-      - { servo: R_HIP_ROLL, position: 0.0462, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: 0.0142, gain: 1.0 }
       - { servo: L_HIP_ROLL, position: 0.5710, gain: 1.0 }
-      - { servo: R_HIP_PITCH, position: -1.2676, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: 0.0462, gain: 1.0 }
       - { servo: L_HIP_PITCH, position: -1.2733, gain: 1.0 }
-      - { servo: R_KNEE, position: 1.7642, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.2676, gain: 1.0 }
       - { servo: L_KNEE, position: 1.6486, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: -0.7947, gain: 1.0 }
+      - { servo: R_KNEE, position: 1.7642, gain: 1.0 }
       - { servo: L_ANKLE_PITCH, position: -0.7314, gain: 1.0 }
-      - { servo: R_ANKLE_ROLL, position: -0.0484, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -0.7947, gain: 1.0 }
       - { servo: L_ANKLE_ROLL, position: -0.6009, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: -0.0484, gain: 1.0 }
   - duration: 0.6
     targets:
-      - { servo: R_HIP_YAW, position: 0.0142, gain: 1.0 }
       - { servo: L_HIP_YAW, position: 0.1733, gain: 1.0 }
-      - { servo: R_HIP_ROLL, position: 0.0462, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: 0.0142, gain: 1.0 }
       - { servo: L_HIP_ROLL, position: 0.5121, gain: 1.0 }
-      - { servo: R_HIP_PITCH, position: -1.2676, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: 0.0462, gain: 1.0 }
       - { servo: L_HIP_PITCH, position: -1.1268, gain: 1.0 }
-      - { servo: R_KNEE, position: 1.7642, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.2676, gain: 1.0 }
       - { servo: L_KNEE, position: 1.3649, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: -0.7947, gain: 1.0 }
+      - { servo: R_KNEE, position: 1.7642, gain: 1.0 }
       - { servo: L_ANKLE_PITCH, position: -0.5814, gain: 1.0 }
-      - { servo: R_ANKLE_ROLL, position: -0.0484, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -0.7947, gain: 1.0 }
       - { servo: L_ANKLE_ROLL, position: -0.5382, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: -0.0484, gain: 1.0 }
   - duration: 1.0
     targets:
-      - { servo: R_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
       - { servo: L_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
-      - { servo: R_SHOULDER_ROLL, position: -0.2000, gain: 1.0 }
+      - { servo: R_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
       - { servo: L_SHOULDER_ROLL, position: 0.2000, gain: 1.0 }
-      - { servo: R_ELBOW, position: -0.7000, gain: 1.0 }
+      - { servo: R_SHOULDER_ROLL, position: -0.2000, gain: 1.0 }
       - { servo: L_ELBOW, position: -0.7000, gain: 1.0 }
-      - { servo: R_HIP_YAW, position: -0.0690, gain: 1.0 }
+      - { servo: R_ELBOW, position: -0.7000, gain: 1.0 }
       - { servo: L_HIP_YAW, position: 0.0690, gain: 1.0 }
-      - { servo: R_HIP_ROLL, position: -0.2211, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: -0.0690, gain: 1.0 }
       - { servo: L_HIP_ROLL, position: 0.2211, gain: 1.0 }
-      - { servo: R_HIP_PITCH, position: -1.0406, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.2211, gain: 1.0 }
       - { servo: L_HIP_PITCH, position: -1.0406, gain: 1.0 }
-      - { servo: R_KNEE, position: 1.2645, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.0406, gain: 1.0 }
       - { servo: L_KNEE, position: 1.2645, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: -0.5293, gain: 1.0 }
+      - { servo: R_KNEE, position: 1.2645, gain: 1.0 }
       - { servo: L_ANKLE_PITCH, position: -0.5293, gain: 1.0 }
-      - { servo: R_ANKLE_ROLL, position: 0.2315, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -0.5293, gain: 1.0 }
       - { servo: L_ANKLE_ROLL, position: -0.2315, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.2315, gain: 1.0 }
       - { servo: HEAD_YAW, position: -0.0000, gain: 1.0 }
       - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }

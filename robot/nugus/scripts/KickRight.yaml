@@ -1,9 +1,11 @@
 # SPDX-License-Identifier: MIT
-# Kick with the right foot: shift the torso over the left foot, lift and draw back the right foot, swing it
-# through a ball 0.22 m in front of the sole, retract slowly (a fast retract spins the stance foot), set it down,
-# return to the walk's stand pose. Leg angles are the leg IK of sole targets (torso 0.40 m high and 10 cm over
-# the left sole; swing from 12 cm behind at 7 cm height to 22 cm ahead at 8 cm), timed in the simulator, where
-# the ball rolls about 1.3 m. KickLeft.yaml is its mirror image.
+# Kick with the right foot: shift the torso over the left foot, lift the right foot and wind it up far behind
+# (hip pitch -0.33), swing it through a ball 0.22 m in front of the sole, retract slowly (a fast retract spins the
+# stance foot), set it down, return to the walk's stand pose. Shift, retract, set-down and return angles are the
+# leg IK of sole targets (torso 0.40 m high and 10 cm over the left sole). The wind-up and swing angles and times
+# come from a seeded random search (150 candidates) in the simulator: the swing frame asks for more than the hip
+# can do in 0.05 s, so the leg swings at the torque limit the whole way from the wind-up; the ball rolls about
+# 2.6 m. KickLeft.yaml is its mirror image.
 frames:
   - duration: 1.0
     targets:
@@ -27,31 +29,31 @@ frames:
       - { servo: L_ANKLE_ROLL, position: 0.0484, gain: 1.0 }
       - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
       - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
-  - duration: 0.6
+  - duration: 0.947
     targets:
       - { servo: R_HIP_YAW, position: -0.2225, gain: 1.0 }
       - { servo: L_HIP_YAW, position: -0.0142, gain: 1.0 }
       - { servo: R_HIP_ROLL, position: -0.6234, gain: 1.0 }
       - { servo: L_HIP_ROLL, position: -0.0462, gain: 1.0 }
-      - { servo: R_HIP_PITCH, position: -0.8995, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -0.3267, gain: 1.0 }
       - { servo: L_HIP_PITCH, position: -1.2676, gain: 1.0 }
-      - { servo: R_KNEE, position: 1.6435, gain: 1.0 }
+      - { servo: R_KNEE, position: 1.3971, gain: 1.0 }
       - { servo: L_KNEE, position: 1.7642, gain: 1.0 }
       - { servo: R_ANKLE_PITCH, position: -1.1136, gain: 1.0 }
       - { servo: L_ANKLE_PITCH, position: -0.7947, gain: 1.0 }
       - { servo: R_ANKLE_ROLL, position: 0.6569, gain: 1.0 }
       - { servo: L_ANKLE_ROLL, position: 0.0484, gain: 1.0 }
-  - duration: 0.1
+  - duration: 0.05
     targets:
       - { servo: R_HIP_YAW, position: -0.2318, gain: 1.0 }
       - { servo: L_HIP_YAW, position: -0.0142, gain: 1.0 }
       - { servo: R_HIP_ROLL, position: -0.6427, gain: 1.0 }
       - { servo: L_HIP_ROLL, position: -0.0462, gain: 1.0 }
-      - { servo: R_HIP_PITCH, position: -1.7922, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -2.1538, gain: 1.0 }
       - { servo: L_HIP_PITCH, position: -1.2676, gain: 1.0 }
-      - { servo: R_KNEE, position: 1.3145, gain: 1.0 }
+      - { servo: R_KNEE, position: 2.1643, gain: 1.0 }
       - { servo: L_KNEE, position: 1.7642, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: 0.1026, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -0.5794, gain: 1.0 }
       - { servo: L_ANKLE_PITCH, position: -0.7947, gain: 1.0 }
       - { servo: R_ANKLE_ROLL, position: 0.6776, gain: 1.0 }
       - { servo: L_ANKLE_ROLL, position: 0.0484, gain: 1.0 }
