@@ -92,7 +92,7 @@ namespace kestrel::script {
             std::cout << (side == 0 ? "KickLeft" : "KickRight") << ": ball moved " << moved.head<2>().transpose()
                       << " m (torso frame at the start)\n";
             EXPECT_FALSE(robot.fallen());
-            EXPECT_GT(moved.x(), 1.0);  // motion.md 9.15; the issue's 2 m is not reached yet (docs/motion.md)
+            EXPECT_GT(moved.x(), 2.0);  // the issue asks for at least 2 m forward
             EXPECT_LT(std::abs(moved.y()), 0.5 * moved.x());
         }
 

@@ -31,7 +31,7 @@ namespace kestrel::message::motion {
     /// Actuation task: play a keyframe script (robot/nugus/scripts/<name>.yaml) on the body from the joints'
     /// current angles; provided by actuation/Script, Done when the script has played.
     struct PlayScript {
-        std::string name;                ///< script name, the file's stem (e.g. "StandUpFront")
+        std::string name;                ///< script name, the file's stem (e.g. "StandUpBack")
         double duration_modifier = 1.0;  ///< scales every frame's duration (< 1 plays faster), > 0
     };
 
