@@ -225,6 +225,18 @@ namespace kestrel::director {
         s.dispatch();
     }
 
+    void DirectorService::enabled_changed(const Reaction& reaction) {
+        auto* b = reaction.state<ProviderBinding>();
+        if (b == nullptr || b->id == NO_PROVIDER) {
+            return;
+        }
+        auto& s = *impl_;
+        const std::lock_guard lock(s.mutex);
+        // read the flag under the lock: of racing changes, the last hook to get here sees the final value
+        s.solver.set_enabled(b->id, reaction.enabled());
+        s.dispatch();
+    }
+
     bool DirectorService::allow(ProviderId id, ProviderKind kind, const TaskContext& ctx) {
         if (id == NO_PROVIDER) {
             return false;
@@ -385,9 +397,10 @@ namespace kestrel::director {
         if (!r) {
             return;
         }
+        // the provider's enable-change hook tells the Director; this also covers a handle flipped before start
         handle.enable(enabled);
-        if (auto* b = r->state<DirectorService::ProviderBinding>()) {
-            r->powerplant().extension<DirectorService>().set_enabled(b->id, enabled);
+        if (r->state<DirectorService::ProviderBinding>() != nullptr) {
+            r->powerplant().extension<DirectorService>().enabled_changed(*r);
         }
     }
 

@@ -667,6 +667,24 @@ namespace kestrel::director {
                       "first provider"});
         }
 
+        TEST(DirectorAdapter, disabled_provider_through_the_plain_handle) {
+            // the enable-change hook tells the Director at once: no set_enabled, no run of the provider needed
+            Plant p;
+            auto& r = p.install<DisabledReactor>();
+            p.start();
+            p.step("emitting task", [&] { p.root(SimpleTask{}); });
+            p.step("disabling first", [&] { r.first.disable(); });
+            p.step("disabling first again", [&] { r.first.disable(); });
+            p.step("enabling first", [&] { r.first.enable(); });
+            p.expect({"emitting task",
+                      "first provider",
+                      "disabling first",
+                      "second provider",
+                      "disabling first again",
+                      "enabling first",
+                      "first provider"});
+        }
+
         // ---- wait_task_cancel_trigger -------------------------------------------------------------------------------
 
         class WaitReactor : public BehaviourReactor {

@@ -1042,6 +1042,16 @@ namespace kestrel {
 
     Reaction::~Reaction() = default;
 
+    void Reaction::enable(bool on) {
+        // only a real change reaches the hooks; the hook list is fixed once bound, so it is read without a lock
+        if (enabled_.exchange(on, std::memory_order_acq_rel) == on || !bound()) {
+            return;
+        }
+        for (auto& f : enable_hooks_) {
+            f(*this, on);
+        }
+    }
+
     void Reaction::unbind() {
         if (!bound_.exchange(false, std::memory_order_acq_rel)) {
             return;

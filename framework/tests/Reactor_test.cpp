@@ -418,6 +418,57 @@ TEST(Extensions, EveryHookRunsInOrder) {
                                         "unbind"}));
 }
 
+namespace {
+    /// custom word that records every enable-change hook call of its reaction
+    struct EnableLog {
+        std::vector<std::string> changes;
+    };
+    struct WatchEnabled {
+        static void bind(BindContext& ctx) {
+            ctx.trigger_on<A>();
+            ctx.make_state<EnableLog>();
+            ctx.on_enable_change([](Reaction& r, bool on) {
+                r.state<EnableLog>()->changes.push_back(std::string(on ? "enabled" : "disabled") + " (flag " +
+                                                        (r.enabled() ? "on" : "off") + ")");
+            });
+        }
+    };
+    class Watched : public Reactor {
+    public:
+        explicit Watched(Environment env) : Reactor(std::move(env)) {
+            handle = on<WatchEnabled>().then("watched", [this] { ++runs; });
+        }
+        ReactionHandle handle;
+        int runs = 0;
+    };
+}  // namespace
+
+TEST(Extensions, EnableChangeHookSeesEveryChangeOfTheFlag) {
+    PowerPlant plant(PowerPlant::stepped());
+    auto& r = plant.install<Watched>();
+    plant.start();
+    auto& log = r.handle.reaction()->state<EnableLog>()->changes;
+    // a repeated call is no change; the hook runs before disable() returns, with the flag already set
+    r.handle.enable();
+    EXPECT_TRUE(log.empty());
+    r.handle.disable();
+    EXPECT_EQ(log, (std::vector<std::string>{"disabled (flag off)"}));
+    r.handle.disable();
+    plant.emit(std::make_unique<A>(A{1}));
+    plant.run_until_idle();
+    EXPECT_EQ(r.runs, 0);
+    r.handle.enable();
+    plant.emit(std::make_unique<A>(A{2}));
+    plant.run_until_idle();
+    EXPECT_EQ(r.runs, 1);
+    // the reaction's own setter reaches the hook too, and an unbound reaction notifies nobody
+    r.handle.reaction()->disable();
+    auto reaction = r.handle.reaction();
+    r.handle.unbind();
+    reaction->enable();
+    EXPECT_EQ(log, (std::vector<std::string>{"disabled (flag off)", "enabled (flag on)", "disabled (flag off)"}));
+}
+
 TEST(Extensions, ALogTimingWordMeasuresCallbacks) {
     PowerPlant plant(PowerPlant::stepped());
     auto& r = plant.install<Extended>();

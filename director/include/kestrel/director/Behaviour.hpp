@@ -41,6 +41,8 @@ namespace kestrel::director {
                 auto* state = r.state<DirectorService::ProviderBinding>();
                 service(r.powerplant()).register_provider(r, *state);
             });
+            // a plain handle.enable()/disable() reaches the solver at once
+            ctx.on_enable_change([](Reaction& r, bool /*enabled*/) { service(r.powerplant()).enabled_changed(r); });
             return b;
         }
 

@@ -75,6 +75,8 @@ namespace kestrel::director {
         void remove_provider(ProviderId id);
         /// Enable or disable a provider (the Director skips disabled providers).
         void set_enabled(ProviderId id, bool enabled);
+        /// A provider reaction's enabled flag changed (its enable-change hook): mirror its current value.
+        void enabled_changed(const Reaction& reaction);
 
         // ---- task creation and running -----------------------------------------------------------------------------
         /// Provide/Start/Stop precondition: a Director run for this provider, or another trigger while it is active.
@@ -170,8 +172,8 @@ namespace kestrel::director {
         }
     }
 
-    /// Enable or disable a provider reaction so the Director skips it (or prefers it again); use this instead of the
-    /// plain handle for Provide reactions.
+    /// Enable or disable a provider reaction so the Director skips it (or prefers it again). The same as
+    /// `handle.enable(enabled)`, whose enable-change hook tells the Director at once; kept for existing callers.
     void set_enabled(const ReactionHandle& handle, bool enabled);
 
 }  // namespace kestrel::director

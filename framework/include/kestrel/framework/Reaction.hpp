@@ -132,7 +132,9 @@ namespace kestrel {
 
         /// Disabled reactions create no tasks (tasks already queued still run).
         [[nodiscard]] bool enabled() const { return enabled_.load(std::memory_order_acquire); }
-        void enable(bool on = true) { enabled_.store(on, std::memory_order_release); }
+        /// Set the enabled flag; when it changes on a bound reaction, run the words' enable-change hooks
+        /// (BindContext::on_enable_change) on the calling thread before returning.
+        void enable(bool on = true);
         void disable() { enable(false); }
         /// False once unbound. Unbinding is permanent, idempotent and safe from inside the reaction's own callback.
         [[nodiscard]] bool bound() const { return bound_.load(std::memory_order_acquire); }
@@ -185,6 +187,7 @@ namespace kestrel {
         std::function<bool(const TaskContext&)> precondition_;
         std::function<std::function<void(Task&)>(const TaskContext&)> generate_;
         std::vector<std::function<void(Reaction&)>> unbinders_;
+        std::vector<std::function<void(Reaction&, bool)>> enable_hooks_;
         std::mutex unbind_mutex_;
     };
 
@@ -223,6 +226,14 @@ namespace kestrel {
         }
         /// Run `f` when the reaction is unbound (after it stops receiving tasks).
         void on_unbind(std::function<void(Reaction&)> f) { reaction.unbinders_.push_back(std::move(f)); }
+        /// Run `f(reaction, enabled)` each time the reaction's enabled flag changes (a repeated enable() or
+        /// disable() runs nothing; nothing runs once unbound). It runs on the thread that called enable()/disable(),
+        /// with no runtime lock held; `f` must not enable or disable its own reaction. Changes made concurrently on
+        /// several threads may reach the hooks out of order: a hook that mirrors the flag should read
+        /// `reaction.enabled()` under its own lock rather than trust the argument.
+        void on_enable_change(std::function<void(Reaction&, bool)> f) {
+            reaction.enable_hooks_.push_back(std::move(f));
+        }
         /// Run `f` once the reaction is completely bound (e.g. to run it for the first time).
         void after_bind(std::function<void(Reaction&)> f) { after_.push_back(std::move(f)); }
 
