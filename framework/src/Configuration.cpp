@@ -22,12 +22,46 @@ namespace kestrel {
         return layers_;
     }
 
+    void ConfigurationService::set_search_path(std::vector<std::filesystem::path> folders) {
+        const std::lock_guard lock(mutex_);
+        search_path_ = std::move(folders);
+    }
+
+    std::vector<std::filesystem::path> ConfigurationService::search_path() const {
+        const std::lock_guard lock(mutex_);
+        return search_path_;
+    }
+
+    namespace {
+        std::filesystem::path choose_root(const ConfigurationLayers& l,
+                                          const std::vector<std::filesystem::path>& search_path,
+                                          const std::filesystem::path& file) {
+            if (search_path.empty()) {
+                return l.root;
+            }
+            // the first folder that holds the default wins; without one the first folder reports it missing
+            for (const auto& folder : search_path) {
+                std::error_code error;
+                if (std::filesystem::is_regular_file(folder / file, error)) {
+                    return folder;
+                }
+            }
+            return search_path.front();
+        }
+    }  // namespace
+
+    std::filesystem::path ConfigurationService::root_for(const std::filesystem::path& file) const {
+        return choose_root(layers(), search_path(), file);
+    }
+
     std::vector<std::filesystem::path> ConfigurationService::files_for(const std::filesystem::path& file) const {
-        const ConfigurationLayers l = layers();
-        std::vector<std::filesystem::path> files{l.root / file};
+        const ConfigurationLayers l      = layers();
+        const std::filesystem::path root = choose_root(l, search_path(), file);
+        // every layer stays within the chosen root, so one module's overrides never land on another's default
+        std::vector<std::filesystem::path> files{root / file};
         for (const std::string* layer : {&l.platform, &l.robot, &l.role}) {
             if (!layer->empty()) {
-                files.push_back(l.root / *layer / file);
+                files.push_back(root / *layer / file);
             }
         }
         return files;

@@ -254,3 +254,69 @@ TEST(Configuration, UnbindingStopsWatching) {
     dir.write("sim/Walk.yaml", "nested: {y: 7}\n");
     EXPECT_EQ(service.poll(), 0);
 }
+
+// ---- search path ----------------------------------------------------------------------------------------------------
+
+TEST(Configuration, TheFirstSearchPathFolderHoldingTheDefaultIsTheRootOfAllItsLayers) {
+    const ConfigDir dir("search");
+    // "empty" holds no Walk.yaml; "walk" holds its default and a platform override; "late" holds another default
+    // and a role override that must not be mixed in
+    dir.write("empty/Other.yaml", "height: 0.2\n");
+    dir.write("walk/Walk.yaml", "height: 0.05\nnested: {x: 1, y: 2}\nname: walk\n");
+    dir.write("walk/sim/Walk.yaml", "nested: {y: 8}\n");
+    dir.write("late/Walk.yaml", "height: 0.15\nname: late\n");
+    dir.write("late/soccer/Walk.yaml", "height: 0.19\n");
+    PowerPlant plant(PowerPlant::stepped());
+    auto& service         = plant.extension<ConfigurationService>();
+    ConfigurationLayers l = layers(dir);
+    l.root                = dir.root() / "unused";
+    service.set_layers(l);
+    service.set_search_path({dir.root() / "empty", dir.root() / "walk", dir.root() / "late"});
+    EXPECT_EQ(service.root_for("Walk.yaml"), dir.root() / "walk");
+    EXPECT_EQ(service.files_for("Walk.yaml"),
+              (std::vector<fs::path>{dir.root() / "walk/Walk.yaml",
+                                     dir.root() / "walk/sim/Walk.yaml",
+                                     dir.root() / "walk/nugus1/Walk.yaml",
+                                     dir.root() / "walk/soccer/Walk.yaml"}));
+    auto& walk = plant.install<Walk>();
+    ASSERT_EQ(walk.seen.size(), 1U);
+    EXPECT_EQ(walk.seen[0].name, "walk");
+    EXPECT_DOUBLE_EQ(walk.seen[0].height, 0.05);  // "late"'s role override is not applied
+    EXPECT_EQ(walk.seen[0].nested.x, 1);
+    EXPECT_EQ(walk.seen[0].nested.y, 8);
+    // a file found under the chosen root is watched there
+    plant.start();
+    dir.write("walk/soccer/Walk.yaml", "height: 0.11\n");
+    EXPECT_EQ(service.poll(), 1);
+    plant.run_until_idle();
+    ASSERT_EQ(walk.seen.size(), 2U);
+    EXPECT_DOUBLE_EQ(walk.seen[1].height, 0.11);
+}
+
+TEST(Configuration, ASearchPathWithoutTheDefaultReportsItMissingInTheFirstFolder) {
+    const ConfigDir dir("search_missing");
+    dir.write("b/Other.yaml", "height: 0.2\n");
+    PowerPlant plant(PowerPlant::stepped());
+    auto& service = plant.extension<ConfigurationService>();
+    service.set_layers(ConfigurationLayers{dir.root(), "", "", "", 200ms});
+    service.set_search_path({dir.root() / "a", dir.root() / "b"});
+    EXPECT_EQ(service.root_for("Walk.yaml"), dir.root() / "a");
+    auto& log  = plant.install<LogCatcher>();
+    auto& walk = plant.install<Walk>();
+    ASSERT_EQ(walk.seen.size(), 1U);
+    EXPECT_DOUBLE_EQ(walk.seen[0].height, 0.05);
+    ASSERT_EQ(log.messages.size(), 1U);
+    EXPECT_EQ(log.messages[0].level, WARN);
+    EXPECT_NE(log.messages[0].text.find((fs::path("a") / "Walk.yaml").string() + ": missing"), std::string::npos)
+        << log.messages[0].text;
+}
+
+TEST(Configuration, AnEmptySearchPathKeepsTheSingleRoot) {
+    const ConfigDir dir("search_empty");
+    PowerPlant plant(PowerPlant::stepped());
+    auto& service = plant.extension<ConfigurationService>();
+    service.set_layers(ConfigurationLayers{dir.root(), "sim", "", "", 200ms});
+    EXPECT_EQ(service.root_for("Walk.yaml"), dir.root());
+    EXPECT_EQ(service.files_for("Walk.yaml"),
+              (std::vector<fs::path>{dir.root() / "Walk.yaml", dir.root() / "sim/Walk.yaml"}));
+}

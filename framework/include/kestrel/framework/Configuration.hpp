@@ -22,6 +22,7 @@ namespace kestrel {
     /// Where a module's configuration file is looked for, in layer order (later layers override earlier ones):
     /// `<root>/<file>` (the default, holding every key) -> `<root>/<platform>/<file>` -> `<root>/<robot>/<file>` ->
     /// `<root>/<role>/<file>`. Empty names skip their layer.
+    /// ConfigurationService::set_search_path can replace `root` by several folders.
     struct ConfigurationLayers {
         std::filesystem::path root = "config";
         std::string platform;  ///< "sim" or "real"
@@ -32,7 +33,7 @@ namespace kestrel {
     };
 
     /// The per-plant configuration service behind the Configuration word: the layer settings and the file watcher.
-    ///
+    /// ConfigurationService::set_search_path can replace `root` by several folders.
     /// Set the layers before installing modules: `plant.extension<ConfigurationService>().set_layers({...})`.
     /// In THREADED mode a watcher thread polls the files; in STEPPED mode nothing changes by itself (a stepped run
     /// stays reproducible) and a test calls poll().
@@ -45,7 +46,16 @@ namespace kestrel {
 
         void set_layers(ConfigurationLayers layers);
         [[nodiscard]] ConfigurationLayers layers() const;
-        /// The layer files of `file` (existing or not), in order.
+        /// Read files from several roots instead of `layers().root`: for each file the first folder of `folders` that
+        /// holds `<folder>/<file>` (the default) is the root of all that file's layers (`<folder>/<platform>/<file>`
+        /// ...); layers are never mixed across folders. When none holds it, the first folder is used (so the missing
+        /// default is reported there). An empty list (the default) means the single `layers().root`. Typical use:
+        /// each module's own config folder, e.g. `{"module/platform/Simulator/config", "module/skill/Walk/config"}`.
+        void set_search_path(std::vector<std::filesystem::path> folders);
+        [[nodiscard]] std::vector<std::filesystem::path> search_path() const;
+        /// The root `file` is read from: the first search-path folder holding it, else the first folder (or `root`).
+        [[nodiscard]] std::filesystem::path root_for(const std::filesystem::path& file) const;
+        /// The layer files of `file` (existing or not), in order, all under root_for(file).
         [[nodiscard]] std::vector<std::filesystem::path> files_for(const std::filesystem::path& file) const;
 
         /// Look at every watched file now; each watch whose files changed (content or modification time, created or
@@ -77,6 +87,7 @@ namespace kestrel {
         PowerPlant& plant_;
         mutable std::mutex mutex_;
         ConfigurationLayers layers_;
+        std::vector<std::filesystem::path> search_path_;
         std::vector<Watch> watches_;
         std::mutex poll_mutex_;
         std::condition_variable wake_;
@@ -94,7 +105,7 @@ namespace kestrel {
 
     /// The Configuration word, written with the extension hooks alone:
     /// `on<Configuration<WalkConfig>>("Walk.yaml").then([this](const WalkConfig& c) { ... })`.
-    ///
+    /// ConfigurationService::set_search_path can replace `root` by several folders.
     /// T is a typed config struct with a `void read(config::Reader&, T&)` found by ADL. bind() reads the layered
     /// file (ConfigurationLayers) and runs the callback once, inline, while the reactor is being installed; a bad
     /// file makes install() throw config::Error ("config/Walk.yaml: step.height: expected 0 .. 0.2 m, got 1.5").

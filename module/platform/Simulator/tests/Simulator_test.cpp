@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -56,7 +57,8 @@ namespace kestrel::module::platform {
             Controller* controller = nullptr;
         };
 
-        Run start(const std::filesystem::path& config_root, bool limp, bool camera) {
+        /// `config_path`: the configuration search path (the first folder holding Simulator.yaml is its root)
+        Run start(const std::vector<std::filesystem::path>& config_path, bool limp, bool camera) {
             sim::WorldDescription w;
             w.robot = sim::nugus_robot();
             w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(-1.0, 0.0, 0.0), sim::nugus_stand_pose()});
@@ -65,7 +67,7 @@ namespace kestrel::module::platform {
             r.world    = std::make_unique<sim::World>(w);
             r.renderer = camera ? std::make_unique<sim::Renderer>(*r.world) : nullptr;
             r.plant    = std::make_unique<PowerPlant>(PowerPlant::stepped());
-            r.plant->extension<ConfigurationService>().set_layers(ConfigurationLayers{config_root, "", "", "", 200ms});
+            r.plant->extension<ConfigurationService>().set_search_path(config_path);
             r.controller = &r.plant->install<Controller>(limp);
             r.plant->install<Simulator>(*r.world, 0, r.renderer.get());
             r.plant->start();
@@ -76,7 +78,7 @@ namespace kestrel::module::platform {
             std::filesystem::path(KESTREL_SOURCE_DIR) / "module/platform/Simulator/config";
 
         TEST(Simulator, SensorsAndImagesAtTheirRatesOnPhysicsTime) {
-            auto r = start(CONFIG, false, true);
+            auto r = start({CONFIG}, false, true);
             Lockstep lockstep(*r.world);
             lockstep.add(*r.plant);
             lockstep.run_for(1.0);
@@ -107,7 +109,7 @@ namespace kestrel::module::platform {
         }
 
         TEST(Simulator, ServoTargetsMoveTheRobot) {
-            auto r = start(CONFIG, false, false);
+            auto r = start({CONFIG}, false, false);
             Lockstep lockstep(*r.world);
             lockstep.add(*r.plant);
             lockstep.run_for(1.5);
@@ -118,7 +120,7 @@ namespace kestrel::module::platform {
         }
 
         TEST(Simulator, TorqueOffFalls) {
-            auto r = start(CONFIG, true, false);
+            auto r = start({CONFIG}, true, false);
             Lockstep lockstep(*r.world);
             lockstep.add(*r.plant);
             lockstep.run_for(3.0);
@@ -126,8 +128,8 @@ namespace kestrel::module::platform {
         }
 
         TEST(Simulator, RunsAreReproducible) {
-            auto a = start(CONFIG, false, false);
-            auto b = start(CONFIG, false, false);
+            auto a = start({CONFIG}, false, false);
+            auto b = start({CONFIG}, false, false);
             for (auto* r : {&a, &b}) {
                 Lockstep lockstep(*r->world);
                 lockstep.add(*r->plant);
@@ -145,7 +147,8 @@ namespace kestrel::module::platform {
             std::filesystem::create_directories(dir);
             std::ofstream(dir / "Simulator.yaml") << "sensor_period: 5\n";
             try {
-                start(dir, false, false);
+                // the bad file comes first on the search path, so it is read instead of the module's own
+                start({dir, CONFIG}, false, false);
                 FAIL() << "a 5 s sensor period was accepted";
             } catch (const config::Error& e) {
                 EXPECT_NE(std::string(e.what()).find("sensor_period"), std::string::npos) << e.what();
