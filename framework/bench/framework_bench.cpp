@@ -127,10 +127,11 @@ namespace {
     }
     BENCHMARK(BM_QueuedEmitToCallback)->Arg(50)->Arg(0)->UseRealTime();
 
-    /// messages per second end to end: one producer thread, one worker
+    /// messages per second end to end: one producer thread, one worker that spins range(0) us before sleeping
     void BM_Throughput(benchmark::State& state) {
         PowerPlant::Options options;
         options.threads = 1;
+        options.spin    = std::chrono::microseconds(state.range(0));
         PowerPlant plant(options);
         auto& sink = plant.install<Sink>();
         std::thread runner([&] { plant.start(); });
@@ -151,8 +152,9 @@ namespace {
         plant.shutdown();
         runner.join();
         state.SetItemsProcessed(static_cast<std::int64_t>(expected));
+        state.SetLabel(state.range(0) > 0 ? "worker spins 50 us before sleeping" : "worker sleeps at once");
     }
-    BENCHMARK(BM_Throughput)->UseRealTime()->Unit(benchmark::kMillisecond);
+    BENCHMARK(BM_Throughput)->Arg(50)->Arg(0)->UseRealTime()->Unit(benchmark::kMillisecond);
 
     /// hand-off of an image of range(0) bytes, inline emit -> callback: time must not depend on size (the image is
     /// shared, never copied). Manual timing of the emit alone: images are made and freed outside it.
