@@ -253,16 +253,9 @@ namespace kestrel::demo {
         double kick_start_ = 0.0;
     };
 
-    /// A config root holding each module's default file (the layered loader reads one root).
-    std::filesystem::path config_root() {
-        const auto root = std::filesystem::temp_directory_path() / "kestrel_demo_config";
-        std::filesystem::create_directories(root);
-        for (const char* f : {"module/platform/Simulator/config/Simulator.yaml",
-                              "module/input/SensorFilter/config/SensorFilter.yaml"}) {
-            const std::filesystem::path src = SOURCE / f;
-            std::filesystem::copy_file(src, root / src.filename(), std::filesystem::copy_options::overwrite_existing);
-        }
-        return root;
+    /// The config folders of the modules the demo installs; each module's file is read from its own folder.
+    std::vector<std::filesystem::path> config_search_path() {
+        return {SOURCE / "module/platform/Simulator/config", SOURCE / "module/input/SensorFilter/config"};
     }
 
     int run(int argc, char** argv) {
@@ -318,8 +311,9 @@ namespace kestrel::demo {
         }
 
         PowerPlant plant(PowerPlant::stepped());
-        plant.extension<ConfigurationService>().set_layers(
-            ConfigurationLayers{config_root(), "sim", "", "demo", std::chrono::milliseconds(200)});
+        auto& configuration = plant.extension<ConfigurationService>();
+        configuration.set_layers(ConfigurationLayers{config_search_path().front(), "sim", "", "demo"});
+        configuration.set_search_path(config_search_path());
         plant.install<ConsoleLogHandler>();
         Outcome outcome;
         plant.install<module::platform::Simulator>(world, 0, nullptr);
