@@ -69,17 +69,12 @@ namespace kestrel::module::skill {
             bool kicking_ = false;
         };
 
-        std::filesystem::path config_root() {
-            const auto root = std::filesystem::temp_directory_path() / "kestrel_walk_kick_config";
-            std::filesystem::create_directories(root);
-            for (const char* f : {"module/platform/Simulator/config/Simulator.yaml",
-                                  "module/input/SensorFilter/config/SensorFilter.yaml",
-                                  "module/skill/Walk/config/Walk.yaml"}) {
-                const std::filesystem::path src = std::filesystem::path(KESTREL_SOURCE_DIR) / f;
-                std::filesystem::copy_file(
-                    src, root / src.filename(), std::filesystem::copy_options::overwrite_existing);
-            }
-            return root;
+        /// each module's config is read from its own folder
+        std::vector<std::filesystem::path> config_search_path() {
+            const std::filesystem::path source(KESTREL_SOURCE_DIR);
+            return {source / "module/platform/Simulator/config",
+                    source / "module/input/SensorFilter/config",
+                    source / "module/skill/Walk/config"};
         }
 
         std::size_t index_of(const std::vector<std::string>& events, const std::string& e, std::size_t from = 0) {
@@ -100,7 +95,9 @@ namespace kestrel::module::skill {
 
             std::vector<std::string> events;
             PowerPlant plant(PowerPlant::stepped());
-            plant.extension<ConfigurationService>().set_layers(ConfigurationLayers{config_root(), "", "", "", 200ms});
+            auto& configuration = plant.extension<ConfigurationService>();
+            configuration.set_layers(ConfigurationLayers{config_search_path().front(), "", "", "", 200ms});
+            configuration.set_search_path(config_search_path());
             plant.install<director::Director>();
             plant.install<platform::Simulator>(world, 0, nullptr);
             plant.install<input::SensorFilter>();
