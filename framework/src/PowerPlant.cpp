@@ -440,20 +440,26 @@ namespace kestrel {
             return true;
         }
 
+        /// runs a popped task outside the lock, books it finished, and fires Idle reactions if that made the plant
+        /// idle; `lock` is held on entry and on return
+        void run_popped(std::unique_lock<std::mutex>& lock, std::unique_ptr<Task> task) {
+            lock.unlock();
+            run_task(*task);
+            lock.lock();
+            const bool idle = finish(*task->reaction);
+            lock.unlock();
+            task.reset();
+            if (idle) {
+                fire_idle();
+            }
+            lock.lock();
+        }
+
         void main_loop() {
             std::unique_lock lock(mutex);
             while (true) {
                 if (auto task = pop(main, true)) {
-                    lock.unlock();
-                    run_task(*task);
-                    lock.lock();
-                    const bool idle = finish(*task->reaction);
-                    lock.unlock();
-                    task.reset();
-                    if (idle) {
-                        fire_idle();
-                    }
-                    lock.lock();
+                    run_popped(lock, std::move(task));
                     continue;
                 }
                 if (state == State::STOPPING && queued == 0 && running == 0) {
@@ -472,16 +478,7 @@ namespace kestrel {
             draining = true;
             while (true) {
                 if (auto task = pop(pool, false)) {
-                    lock.unlock();
-                    run_task(*task);
-                    lock.lock();
-                    const bool idle = finish(*task->reaction);
-                    lock.unlock();
-                    task.reset();
-                    if (idle) {
-                        fire_idle();
-                    }
-                    lock.lock();
+                    run_popped(lock, std::move(task));
                     continue;
                 }
                 const bool idle = idle_due();
