@@ -179,6 +179,8 @@ namespace kestrel::visualmesh {
 
         // per-frame state
         AlignedBuffer features[2];
+        std::vector<int32_t> columns;  // the neighbour table transposed (slot-major), column_stride rows per slot
+        int32_t column_stride = 0;
         std::vector<float> scores;
         const OnScreen* points = nullptr;
         const ImageView* image = nullptr;
@@ -236,9 +238,9 @@ namespace kestrel::visualmesh {
             for (const Layer& layer : model.layers) {
                 const auto up = static_cast<std::size_t>(round_up(layer.units, 8));
                 total += (static_cast<std::size_t>(layer.rows(slots)) + 1) * up;
-                if (up == 8) {
+                if (up == 8 || up == 16) {
                     const std::size_t sources = layer.gather ? 1 + slots : 1;
-                    total += sources * static_cast<std::size_t>((layer.inputs + 1) / 2) * 16;
+                    total += sources * static_cast<std::size_t>((layer.inputs + 1) / 2) * 2 * up;
                 }
             }
             float* out = packed.reserve(total);
@@ -262,11 +264,13 @@ namespace kestrel::visualmesh {
                 std::copy(layer.biases.begin(), layer.biases.end(), out);
                 p.biases = out;
                 out += p.padded_units;
-                // 8-wide layers also get channel pairs interleaved: lane 2u holds W[2k][u], lane 2u + 1 W[2k + 1][u]
-                // (zero past the last channel), for the AVX-512 kernel that broadcasts two channels at once
-                if (p.padded_units == 8) {
-                    const int32_t pairs = (layer.inputs + 1) / 2;
-                    p.pair_weights      = out;
+                // 8- and 16-wide layers also get channel pairs interleaved, one vector per pair and 8 units: lane
+                // 2u + h of vector g holds W[2k + h][8g + u] (zero past the last channel), for the AVX-512 kernel that
+                // broadcasts two channels at once
+                if (p.padded_units == 8 || p.padded_units == 16) {
+                    const int32_t pairs  = (layer.inputs + 1) / 2;
+                    const int32_t groups = p.padded_units / 8;
+                    p.pair_weights       = out;
                     for (int32_t src = 0; src < p.sources; ++src) {
                         for (int32_t k = 0; k < pairs; ++k) {
                             for (int32_t half = 0; half < 2; ++half) {
@@ -276,13 +280,14 @@ namespace kestrel::visualmesh {
                                 }
                                 const std::size_t row = static_cast<std::size_t>(src) * layer.inputs + ch;
                                 for (int32_t u = 0; u < layer.units; ++u) {
-                                    out[(static_cast<std::size_t>(src) * pairs + k) * 16 + 2 * u + half] =
-                                        layer.weights[row * layer.units + u];
+                                    const std::size_t vec =
+                                        (static_cast<std::size_t>(src) * pairs + k) * groups + u / 8;
+                                    out[vec * 16 + 2 * (u % 8) + half] = layer.weights[row * layer.units + u];
                                 }
                             }
                         }
                     }
-                    out += static_cast<std::size_t>(p.sources) * pairs * 16;
+                    out += static_cast<std::size_t>(p.sources) * pairs * groups * 16;
                 }
                 layers.push_back(p);
                 strides.push_back(p.padded_units);
@@ -323,6 +328,15 @@ namespace kestrel::visualmesh {
             for (int32_t i = begin; i < end; ++i) {
                 features[0].data()[static_cast<std::size_t>(i) * INPUT_STRIDE + 3] = 0.0F;
             }
+            // this block's part of the transposed neighbour table: a tile's indices for one slot are then adjacent
+            const int32_t slots       = points->slots;
+            const int32_t* neighbours = points->neighbours.data();
+            for (int32_t s = 0; s < slots; ++s) {
+                int32_t* column = columns.data() + static_cast<std::size_t>(s) * column_stride;
+                for (int32_t i = begin; i < end; ++i) {
+                    column[i] = neighbours[static_cast<std::size_t>(i) * slots + s];
+                }
+            }
             if (thread_count > 1) {
                 barrier.arrive_and_wait();
             }
@@ -333,15 +347,17 @@ namespace kestrel::visualmesh {
             // layers, ping-ponging between the two feature buffers
             for (std::size_t l = 0; l < layers.size(); ++l) {
                 LayerCall call;
-                call.layer      = &layers[l];
-                call.in         = features[l % 2].data();
-                call.in_stride  = strides[l];
-                call.out        = features[(l + 1) % 2].data();
-                call.out_stride = strides[l + 1];
-                call.neighbours = points->neighbours.data();
-                call.slots      = points->slots;
-                call.begin      = begin;
-                call.end        = end;
+                call.layer         = &layers[l];
+                call.in            = features[l % 2].data();
+                call.in_stride     = strides[l];
+                call.out           = features[(l + 1) % 2].data();
+                call.out_stride    = strides[l + 1];
+                call.neighbours    = points->neighbours.data();
+                call.slots         = points->slots;
+                call.columns       = columns.data();
+                call.column_stride = column_stride;
+                call.begin         = begin;
+                call.end           = end;
                 kernel(call);
                 if (thread_count > 1) {
                     barrier.arrive_and_wait();
@@ -374,6 +390,8 @@ namespace kestrel::visualmesh {
             features[0].reserve(rows * widest);
             features[1].reserve(rows * widest);
             scores.resize(static_cast<std::size_t>(rows_total) * model.classes.size());
+            column_stride = static_cast<int32_t>(rows);
+            columns.resize(rows * static_cast<std::size_t>(std::max(p.slots, 1)));
             if (thread_count > 1) {
                 {
                     const std::lock_guard lock(mutex);

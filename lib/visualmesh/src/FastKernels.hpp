@@ -18,7 +18,8 @@ namespace kestrel::visualmesh::detail {
         Activation activation = Activation::IDENTITY;
         const float* weights  = nullptr;
         const float* biases   = nullptr;
-        // 8-wide layers only: (sources x ceil(inputs / 2) x 16), channel pairs interleaved per unit, else null
+        // 8- and 16-wide layers only, else null: (sources x ceil(inputs / 2) x padded_units / 8 x 16), per
+        // channel pair k one vector per 8 units g, lane 2u + h holding W[2k + h][8g + u] (0 past the last channel)
         const float* pair_weights = nullptr;
     };
 
@@ -31,6 +32,8 @@ namespace kestrel::visualmesh::detail {
         int32_t out_stride        = 0;
         const int32_t* neighbours = nullptr;  // (n + 1) x slots
         int32_t slots             = 0;
+        const int32_t* columns    = nullptr;  // the same table transposed: slot s of point i at s * column_stride + i
+        int32_t column_stride     = 0;
         int32_t begin             = 0;
         int32_t end               = 0;
     };

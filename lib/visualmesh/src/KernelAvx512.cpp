@@ -9,6 +9,15 @@ namespace kestrel::visualmesh::detail {
 
     void run_layer_avx512(const LayerCall& c) {
         const int32_t up = c.layer->padded_units;
+        // 16 useful lanes per FMA from interleaved channel pairs, one broadcast for every 8 units
+        if (c.layer->pair_weights != nullptr && up == 16) {
+            run_pairs<2, 12>(c);
+            return;
+        }
+        if (c.layer->pair_weights != nullptr && up == 8) {
+            run_pairs<1, 12>(c);
+            return;
+        }
         if (up % Z16::WIDTH == 0) {
             switch (up / Z16::WIDTH) {
                 case 1:
@@ -27,12 +36,7 @@ namespace kestrel::visualmesh::detail {
         }
         switch (up / Y8::WIDTH) {
             case 1:
-                // 16 useful lanes per FMA from interleaved channel pairs
-                if (c.layer->pair_weights != nullptr) {
-                    run_channel_pairs<16>(c);
-                } else {
-                    run_range<Y8, 1, 16>(c);
-                }
+                run_range<Y8, 1, 16>(c);
                 break;
             case 3:
                 run_range<Y8, 3, 6>(c);

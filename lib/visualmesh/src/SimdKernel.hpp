@@ -8,6 +8,8 @@
 // A tile of P points keeps P x NV accumulator vectors; for every gathered source point and input channel it loads
 // one weight row (NV vectors) and, per point, broadcasts the input value into NV fused multiply-adds. The inputs are
 // read straight from the feature rows of the points and their neighbours, so nothing is copied for the gather.
+// With AVX-512, 8- and 16-wide layers use channel pairs instead (tile_pairs): one 64-bit broadcast per point and
+// channel pair feeds one FMA per 8 units, against weights interleaved by channel.
 
 #include <cmath>
 #include <cstddef>
@@ -43,10 +45,14 @@ namespace kestrel::visualmesh::detail {
                 const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
                 return _mm256_castsi256_ps(_mm256_cmpgt_epi32(_mm256_set1_epi32(limit), lane));
             }
-            // 2^n for integral float n in the normal range
-            static type pow2(type n) {
+            // p * 2^n for integral float n (n >= -126 without AVX-512VL: the callers clamp)
+            static type ldexp(type p, type n) {
+#ifdef __AVX512VL__
+                return _mm256_scalef_ps(p, n);
+#else
                 const __m256i e = _mm256_add_epi32(_mm256_cvtps_epi32(n), _mm256_set1_epi32(127));
-                return _mm256_castsi256_ps(_mm256_slli_epi32(e, 23));
+                return _mm256_mul_ps(p, _mm256_castsi256_ps(_mm256_slli_epi32(e, 23)));
+#endif
             }
             static float hmax(type v) {
                 __m128 m = _mm_max_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
@@ -84,32 +90,49 @@ namespace kestrel::visualmesh::detail {
             static mask lanes_below(int limit) {
                 return limit >= 16 ? static_cast<mask>(0xFFFF) : static_cast<mask>((1U << limit) - 1U);
             }
-            static type pow2(type n) {
-                const __m512i e = _mm512_add_epi32(_mm512_cvtps_epi32(n), _mm512_set1_epi32(127));
-                return _mm512_castsi512_ps(_mm512_slli_epi32(e, 23));
-            }
+            // p * 2^n in one instruction, exact, underflowing to 0 and overflowing to inf
+            static type ldexp(type p, type n) { return _mm512_scalef_ps(p, n); }
             static float hmax(type v) { return _mm512_reduce_max_ps(v); }
             static float hsum(type v) { return _mm512_reduce_add_ps(v); }
         };
 #endif
 
-        // e^x: x = n ln2 + r with |r| <= ln2 / 2, e^r by a degree-7 Taylor polynomial (relative error < 3e-9
-        // before float rounding), then scaled by 2^n; inputs are clamped to the finite float range
+        // e^x: x = n ln2 + r with |r| <= ln2 / 2, e^r by a degree-6 Taylor polynomial (relative error < 1.3e-7,
+        // about one float ulp), then scaled by 2^n; inputs are clamped to the finite float range
         template <class V>
         typename V::type vexp(typename V::type x) {
             x                        = V::min(V::max(x, V::set1(-87.0F)), V::set1(88.0F));
             const typename V::type n = V::round(V::mul(x, V::set1(1.4426950408889634F)));
             typename V::type r       = V::fma(n, V::set1(-0.693145751953125F), x);
             r                        = V::fma(n, V::set1(-1.428606765330187e-06F), r);
-            typename V::type p       = V::set1(1.0F / 5040.0F);
-            p                        = V::fma(p, r, V::set1(1.0F / 720.0F));
+            typename V::type p       = V::set1(1.0F / 720.0F);
             p                        = V::fma(p, r, V::set1(1.0F / 120.0F));
             p                        = V::fma(p, r, V::set1(1.0F / 24.0F));
             p                        = V::fma(p, r, V::set1(1.0F / 6.0F));
             p                        = V::fma(p, r, V::set1(0.5F));
             p                        = V::fma(p, r, V::set1(1.0F));
             p                        = V::fma(p, r, V::set1(1.0F));
-            return V::mul(p, V::pow2(n));
+            return V::ldexp(p, n);
+        }
+
+        // e^x - 1 scaled for the negative side of SELU, x <= 0: no upper clamp is needed, and with AVX-512 none at
+        // all (scalef underflows to 0 cleanly)
+        template <class V>
+        typename V::type vexp_nonpositive(typename V::type x) {
+#ifndef __AVX512F__
+            x = V::max(x, V::set1(-87.0F));
+#endif
+            const typename V::type n = V::round(V::mul(x, V::set1(1.4426950408889634F)));
+            typename V::type r       = V::fma(n, V::set1(-0.693145751953125F), x);
+            r                        = V::fma(n, V::set1(-1.428606765330187e-06F), r);
+            typename V::type p       = V::set1(1.0F / 720.0F);
+            p                        = V::fma(p, r, V::set1(1.0F / 120.0F));
+            p                        = V::fma(p, r, V::set1(1.0F / 24.0F));
+            p                        = V::fma(p, r, V::set1(1.0F / 6.0F));
+            p                        = V::fma(p, r, V::set1(0.5F));
+            p                        = V::fma(p, r, V::set1(1.0F));
+            p                        = V::fma(p, r, V::set1(1.0F));
+            return V::ldexp(p, n);
         }
 
         // the activations of one point's NV output vectors, then the store; the activation is a template argument so
@@ -128,11 +151,14 @@ namespace kestrel::visualmesh::detail {
                     }
                     break;
                 case Activation::SELU:
+                    // lambda x above 0, lambda alpha (e^x - 1) below, as one FMA on e^x
                     for (int v = 0; v < NV; ++v) {
-                        const T lambda = V::set1(1.0507009873554805F);
-                        const T neg    = V::mul(V::set1(1.0507009873554805F * 1.6732632423543772F),
-                                             V::sub(vexp<V>(V::min(acc[v], V::set1(0.0F))), V::set1(1.0F)));
-                        acc[v]         = V::select(V::gt(acc[v], V::set1(0.0F)), V::mul(lambda, acc[v]), neg);
+                        const T lambda       = V::set1(1.0507009873554805F);
+                        const T lambda_alpha = V::set1(1.0507009873554805F * 1.6732632423543772F);
+                        const T neg          = V::fma(vexp_nonpositive<V>(V::min(acc[v], V::set1(0.0F))),
+                                             lambda_alpha,
+                                             V::sub(V::set1(0.0F), lambda_alpha));
+                        acc[v]               = V::select(V::gt(acc[v], V::set1(0.0F)), V::mul(lambda, acc[v]), neg);
                     }
                     break;
                 case Activation::TANH:
@@ -216,88 +242,135 @@ namespace kestrel::visualmesh::detail {
         }
 
 #ifdef __AVX512F__
-        // 8-wide layers, one point per zmm: two adjacent input channels are broadcast as one 64-bit pair, so even
-        // lanes carry channel 2k and odd lanes channel 2k + 1 against weights interleaved the same way; the two
-        // partial sums of each unit are added once per point at the end. Every FMA does 16 useful lanes with a
-        // plain broadcast load and no shuffle.
-        template <int P, Activation A>
-        inline __attribute__((always_inline)) void tile_channel_pairs(const LayerCall& c, int32_t p0) {
-            const PackedLayer& L = *c.layer;
-            const int32_t pairs  = (L.inputs + 1) / 2;
-            __m512 acc[P];
+        // 8- and 16-wide layers from channel pairs: two adjacent input channels are broadcast as one 64-bit pair, so
+        // even lanes carry channel 2k and odd lanes channel 2k + 1, against NG weight vectors per pair (vector g:
+        // lane 2u + h holds W[2k + h][8g + u]). Every FMA does 16 useful lanes and each broadcast load feeds NG FMAs,
+        // which leaves load slots for the gather. The two partial sums of each unit are added once per point at the
+        // end. STRIDE is the input row stride when known at compile time (0: read it from the call).
+        template <int NG, int P, int STRIDE, Activation A>
+        inline __attribute__((always_inline)) void tile_pairs(const LayerCall& c, int32_t p0) {
+            static_assert(NG == 1 || NG == 2);
+            const PackedLayer& L   = *c.layer;
+            const int32_t pairs    = (L.inputs + 1) / 2;
+            const int32_t stride   = STRIDE != 0 ? STRIDE : c.in_stride;
+            const std::size_t step = static_cast<std::size_t>(pairs) * NG * 16;
+            __m512 acc[P][NG];
             for (int p = 0; p < P; ++p) {
-                acc[p] = _mm512_setzero_ps();
+                for (int g = 0; g < NG; ++g) {
+                    acc[p][g] = _mm512_setzero_ps();
+                }
             }
             for (int32_t s = 0; s < L.sources; ++s) {
+                // the rows of this source for every point of the tile: itself, then one column of the transposed
+                // neighbour table, so the P indices are adjacent
                 const float* rows[P];
+                const int32_t* column = c.columns + static_cast<std::size_t>(s == 0 ? 0 : s - 1) * c.column_stride;
                 for (int p = 0; p < P; ++p) {
-                    const int32_t idx =
-                        s == 0 ? p0 + p : c.neighbours[static_cast<std::size_t>(p0 + p) * c.slots + (s - 1)];
-                    rows[p] = c.in + static_cast<std::size_t>(idx) * c.in_stride;
+                    const int32_t idx = s == 0 ? p0 + p : column[p0 + p];
+                    rows[p]           = c.in + static_cast<std::size_t>(idx) * stride;
                 }
-                const float* w = L.pair_weights + static_cast<std::size_t>(s) * pairs * 16;
+                const float* w = L.pair_weights + static_cast<std::size_t>(s) * step;
                 for (int32_t k = 0; k < pairs; ++k) {
-                    const __m512 wv = _mm512_loadu_ps(w + static_cast<std::size_t>(k) * 16);
+                    __m512 wv[NG];
+                    for (int g = 0; g < NG; ++g) {
+                        wv[g] = _mm512_loadu_ps(w + (static_cast<std::size_t>(k) * NG + g) * 16);
+                    }
                     for (int p = 0; p < P; ++p) {
                         double two;
                         std::memcpy(&two, rows[p] + 2 * k, sizeof(two));
-                        acc[p] = _mm512_fmadd_ps(_mm512_castpd_ps(_mm512_set1_pd(two)), wv, acc[p]);
+                        const __m512 x = _mm512_castpd_ps(_mm512_set1_pd(two));
+                        for (int g = 0; g < NG; ++g) {
+                            acc[p][g] = _mm512_fmadd_ps(x, wv[g], acc[p][g]);
+                        }
                     }
                 }
             }
-            // fold the odd lanes onto the even ones and gather the even lanes into 8 units per point; two points
-            // share one vector for the activation (their output rows are adjacent), a lone point uses 8 lanes
-            const __m512 folded_bias = _mm512_broadcast_f32x8(_mm256_loadu_ps(L.biases));
-            int p                    = 0;
-            if (c.out_stride == 8 && A != Activation::SOFTMAX) {
-                const __m512i evens = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
-                for (; p + 1 < P; p += 2) {
-                    const __m512 a = _mm512_add_ps(acc[p], _mm512_permute_ps(acc[p], 0xB1));
-                    const __m512 b = _mm512_add_ps(acc[p + 1], _mm512_permute_ps(acc[p + 1], 0xB1));
-                    __m512 both[1] = {_mm512_add_ps(_mm512_permutex2var_ps(a, evens, b), folded_bias)};
-                    activate_store<Z16, 1, A>(L, both, c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
+            // fold the odd lanes onto the even ones and gather the even lanes in unit order
+            const __m512i evens = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+            int p               = 0;
+            if constexpr (NG == 2) {
+                // 16 units: one vector per point
+                const __m512 bias = _mm512_loadu_ps(L.biases);
+                for (; p < P; ++p) {
+                    const __m512 a  = _mm512_add_ps(acc[p][0], _mm512_permute_ps(acc[p][0], 0xB1));
+                    const __m512 b  = _mm512_add_ps(acc[p][1], _mm512_permute_ps(acc[p][1], 0xB1));
+                    __m512 units[1] = {_mm512_add_ps(_mm512_permutex2var_ps(a, evens, b), bias)};
+                    activate_store<Z16, 1, A>(L, units, c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
+                }
+            } else {
+                // 8 units: two points share one vector for the activation (their output rows are adjacent), a lone
+                // point uses 8 lanes
+                if (c.out_stride == 8 && A != Activation::SOFTMAX) {
+                    const __m512 folded_bias = _mm512_broadcast_f32x8(_mm256_loadu_ps(L.biases));
+                    for (; p + 1 < P; p += 2) {
+                        const __m512 a = _mm512_add_ps(acc[p][0], _mm512_permute_ps(acc[p][0], 0xB1));
+                        const __m512 b = _mm512_add_ps(acc[p + 1][0], _mm512_permute_ps(acc[p + 1][0], 0xB1));
+                        __m512 both[1] = {_mm512_add_ps(_mm512_permutex2var_ps(a, evens, b), folded_bias)};
+                        activate_store<Z16, 1, A>(L, both, c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
+                    }
+                }
+                const __m256 bias = _mm256_loadu_ps(L.biases);
+                for (; p < P; ++p) {
+                    const __m512 folded = _mm512_add_ps(acc[p][0], _mm512_permute_ps(acc[p][0], 0xB1));
+                    __m256 units[1]     = {
+                            _mm256_add_ps(_mm512_castps512_ps256(_mm512_permutexvar_ps(evens, folded)), bias)};
+                    activate_store<Y8, 1, A>(L, units, c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
                 }
             }
-            const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 0, 0, 0, 0, 0, 0, 0, 0);
-            const __m256 bias  = _mm256_loadu_ps(L.biases);
-            for (; p < P; ++p) {
-                const __m512 folded = _mm512_add_ps(acc[p], _mm512_permute_ps(acc[p], 0xB1));
-                __m256 units[1] = {_mm256_add_ps(_mm512_castps512_ps256(_mm512_permutexvar_ps(even, folded)), bias)};
-                activate_store<Y8, 1, A>(L, units, c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
-            }
         }
 
-        template <int P, Activation A>
-        void run_channel_pairs_with(const LayerCall& c) {
+        template <int NG, int P, int STRIDE, Activation A>
+        void run_pairs_with(const LayerCall& c) {
             int32_t p = c.begin;
             for (; p + P <= c.end; p += P) {
-                tile_channel_pairs<P, A>(c, p);
+                tile_pairs<NG, P, STRIDE, A>(c, p);
+            }
+            for (; p + 2 <= c.end; p += 2) {
+                tile_pairs<NG, 2, STRIDE, A>(c, p);
             }
             for (; p < c.end; ++p) {
-                tile_channel_pairs<1, A>(c, p);
+                tile_pairs<NG, 1, STRIDE, A>(c, p);
             }
         }
 
-        template <int P>
-        void run_channel_pairs(const LayerCall& c) {
+        template <int NG, int P, Activation A>
+        void run_pairs_stride(const LayerCall& c) {
+            switch (c.in_stride) {
+                case 4:
+                    run_pairs_with<NG, P, 4, A>(c);
+                    break;
+                case 8:
+                    run_pairs_with<NG, P, 8, A>(c);
+                    break;
+                case 16:
+                    run_pairs_with<NG, P, 16, A>(c);
+                    break;
+                default:
+                    run_pairs_with<NG, P, 0, A>(c);
+                    break;
+            }
+        }
+
+        template <int NG, int P>
+        void run_pairs(const LayerCall& c) {
             switch (c.layer->activation) {
                 case Activation::IDENTITY:
-                    run_channel_pairs_with<P, Activation::IDENTITY>(c);
+                    run_pairs_stride<NG, P, Activation::IDENTITY>(c);
                     break;
                 case Activation::RELU:
-                    run_channel_pairs_with<P, Activation::RELU>(c);
+                    run_pairs_stride<NG, P, Activation::RELU>(c);
                     break;
                 case Activation::SELU:
-                    run_channel_pairs_with<P, Activation::SELU>(c);
+                    run_pairs_stride<NG, P, Activation::SELU>(c);
                     break;
                 case Activation::TANH:
-                    run_channel_pairs_with<P, Activation::TANH>(c);
+                    run_pairs_stride<NG, P, Activation::TANH>(c);
                     break;
                 case Activation::SIGMOID:
-                    run_channel_pairs_with<P, Activation::SIGMOID>(c);
+                    run_pairs_stride<NG, P, Activation::SIGMOID>(c);
                     break;
                 case Activation::SOFTMAX:
-                    run_channel_pairs_with<P, Activation::SOFTMAX>(c);
+                    run_pairs_stride<NG, P, Activation::SOFTMAX>(c);
                     break;
             }
         }
