@@ -240,7 +240,8 @@ namespace kestrel::visualmesh {
                 total += (static_cast<std::size_t>(layer.rows(slots)) + 1) * up;
                 if (up == 8 || up == 16) {
                     const std::size_t sources = layer.gather ? 1 + slots : 1;
-                    total += sources * static_cast<std::size_t>((layer.inputs + 1) / 2) * 2 * up;
+                    const int32_t group       = up == 16 ? 2 : 4;
+                    total += sources * static_cast<std::size_t>((layer.inputs + group - 1) / group) * 32;
                 }
             }
             float* out = packed.reserve(total);
@@ -264,30 +265,32 @@ namespace kestrel::visualmesh {
                 std::copy(layer.biases.begin(), layer.biases.end(), out);
                 p.biases = out;
                 out += p.padded_units;
-                // 8- and 16-wide layers also get channel pairs interleaved, one vector per pair and 8 units: lane
-                // 2u + h of vector g holds W[2k + h][8g + u] (zero past the last channel), for the AVX-512 kernel that
-                // broadcasts two channels at once
+                // 16- and 8-wide layers also get their weights interleaved by groups of 2 (16 wide) or 4 (8 wide)
+                // input channels, two vectors of 16 per group, for the AVX-512 kernels that broadcast a whole group:
+                // lane g_size * u + j of vector v holds W[g_size * k + j][(16 / g_size) * v + u], zero past the
+                // last channel
                 if (p.padded_units == 8 || p.padded_units == 16) {
-                    const int32_t pairs  = (layer.inputs + 1) / 2;
-                    const int32_t groups = p.padded_units / 8;
-                    p.pair_weights       = out;
+                    const int32_t group   = p.padded_units == 16 ? 2 : 4;
+                    const int32_t per_vec = 16 / group;  // units per vector
+                    const int32_t groups  = (layer.inputs + group - 1) / group;
+                    p.interleaved_weights = out;
                     for (int32_t src = 0; src < p.sources; ++src) {
-                        for (int32_t k = 0; k < pairs; ++k) {
-                            for (int32_t half = 0; half < 2; ++half) {
-                                const int32_t ch = 2 * k + half;
+                        for (int32_t k = 0; k < groups; ++k) {
+                            for (int32_t j = 0; j < group; ++j) {
+                                const int32_t ch = group * k + j;
                                 if (ch >= layer.inputs) {
                                     continue;
                                 }
                                 const std::size_t row = static_cast<std::size_t>(src) * layer.inputs + ch;
                                 for (int32_t u = 0; u < layer.units; ++u) {
                                     const std::size_t vec =
-                                        (static_cast<std::size_t>(src) * pairs + k) * groups + u / 8;
-                                    out[vec * 16 + 2 * (u % 8) + half] = layer.weights[row * layer.units + u];
+                                        (static_cast<std::size_t>(src) * groups + k) * 2 + u / per_vec;
+                                    out[vec * 16 + group * (u % per_vec) + j] = layer.weights[row * layer.units + u];
                                 }
                             }
                         }
                     }
-                    out += static_cast<std::size_t>(p.sources) * pairs * groups * 16;
+                    out += static_cast<std::size_t>(p.sources) * groups * 32;
                 }
                 layers.push_back(p);
                 strides.push_back(p.padded_units);

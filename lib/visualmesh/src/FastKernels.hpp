@@ -18,9 +18,11 @@ namespace kestrel::visualmesh::detail {
         Activation activation = Activation::IDENTITY;
         const float* weights  = nullptr;
         const float* biases   = nullptr;
-        // 8- and 16-wide layers only, else null: (sources x ceil(inputs / 2) x padded_units / 8 x 16), per
-        // channel pair k one vector per 8 units g, lane 2u + h holding W[2k + h][8g + u] (0 past the last channel)
-        const float* pair_weights = nullptr;
+        // 16- and 8-wide layers only, else null: the weights interleaved by channel, two vectors of 16 per group of
+        // G adjacent input channels, G = 2 for 16 units (sources x ceil(inputs / 2) x 2 x 16, lane 2u + h of vector
+        // g holding W[2k + h][8g + u]) and G = 4 for 8 units (sources x ceil(inputs / 4) x 2 x 16, lane 4u + j of
+        // vector g holding W[4k + j][4g + u]); 0 past the last channel
+        const float* interleaved_weights = nullptr;
     };
 
     // one call: points [begin, end) of `in` (rows of in_stride floats) into `out` (rows of out_stride floats)

@@ -9,13 +9,13 @@ namespace kestrel::visualmesh::detail {
 
     void run_layer_avx512(const LayerCall& c) {
         const int32_t up = c.layer->padded_units;
-        // 16 useful lanes per FMA from interleaved channel pairs, one broadcast for every 8 units
-        if (c.layer->pair_weights != nullptr && up == 16) {
-            run_pairs<2, 12>(c);
-            return;
-        }
-        if (c.layer->pair_weights != nullptr && up == 8) {
-            run_pairs<1, 12>(c);
+        // 16 useful lanes per FMA from interleaved channel pairs (16 wide) or quads (8 wide), two FMAs per broadcast
+        if (c.layer->interleaved_weights != nullptr && (up == 16 || up == 8)) {
+            if (up == 16) {
+                run_interleaved<16, 12>(c);
+            } else {
+                run_interleaved<8, 12>(c);
+            }
             return;
         }
         if (up % Z16::WIDTH == 0) {

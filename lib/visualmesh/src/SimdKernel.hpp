@@ -8,8 +8,8 @@
 // A tile of P points keeps P x NV accumulator vectors; for every gathered source point and input channel it loads
 // one weight row (NV vectors) and, per point, broadcasts the input value into NV fused multiply-adds. The inputs are
 // read straight from the feature rows of the points and their neighbours, so nothing is copied for the gather.
-// With AVX-512, 8- and 16-wide layers use channel pairs instead (tile_pairs): one 64-bit broadcast per point and
-// channel pair feeds one FMA per 8 units, against weights interleaved by channel.
+// With AVX-512, 16-wide layers use channel pairs instead (one 64-bit broadcast feeds two FMAs) and 8-wide layers
+// channel quads (one 128-bit broadcast feeds two FMAs), against weights interleaved by channel.
 
 #include <cmath>
 #include <cstddef>
@@ -242,135 +242,178 @@ namespace kestrel::visualmesh::detail {
         }
 
 #ifdef __AVX512F__
-        // 8- and 16-wide layers from channel pairs: two adjacent input channels are broadcast as one 64-bit pair, so
-        // even lanes carry channel 2k and odd lanes channel 2k + 1, against NG weight vectors per pair (vector g:
-        // lane 2u + h holds W[2k + h][8g + u]). Every FMA does 16 useful lanes and each broadcast load feeds NG FMAs,
+        // the rows of one source for the P points of a tile: the points themselves, then one column of the
+        // transposed neighbour table, so the P indices are adjacent in memory
+        template <int P, int STRIDE>
+        inline __attribute__((always_inline)) void source_rows(const LayerCall& c,
+                                                               int32_t p0,
+                                                               int32_t s,
+                                                               const float* (&rows)[P]) {
+            const int32_t stride  = STRIDE != 0 ? STRIDE : c.in_stride;
+            const int32_t* column = c.columns + static_cast<std::size_t>(s == 0 ? 0 : s - 1) * c.column_stride;
+            for (int p = 0; p < P; ++p) {
+                const int32_t idx = s == 0 ? p0 + p : column[p0 + p];
+                rows[p]           = c.in + static_cast<std::size_t>(idx) * stride;
+            }
+        }
+
+        // 16-wide layers from channel pairs: two adjacent input channels are broadcast as one 64-bit pair, so even
+        // lanes carry channel 2k and odd lanes channel 2k + 1, against two weight vectors per pair (vector g: lane
+        // 2u + h holds W[2k + h][8g + u]). Every FMA does 16 useful lanes and each broadcast load feeds two FMAs,
         // which leaves load slots for the gather. The two partial sums of each unit are added once per point at the
         // end. STRIDE is the input row stride when known at compile time (0: read it from the call).
-        template <int NG, int P, int STRIDE, Activation A>
-        inline __attribute__((always_inline)) void tile_pairs(const LayerCall& c, int32_t p0) {
-            static_assert(NG == 1 || NG == 2);
-            const PackedLayer& L   = *c.layer;
-            const int32_t pairs    = (L.inputs + 1) / 2;
-            const int32_t stride   = STRIDE != 0 ? STRIDE : c.in_stride;
-            const std::size_t step = static_cast<std::size_t>(pairs) * NG * 16;
-            __m512 acc[P][NG];
+        template <int P, int STRIDE, Activation A>
+        inline __attribute__((always_inline)) void tile_pairs16(const LayerCall& c, int32_t p0) {
+            const PackedLayer& L = *c.layer;
+            const int32_t pairs  = (L.inputs + 1) / 2;
+            __m512 acc[P][2];
             for (int p = 0; p < P; ++p) {
-                for (int g = 0; g < NG; ++g) {
-                    acc[p][g] = _mm512_setzero_ps();
-                }
+                acc[p][0] = _mm512_setzero_ps();
+                acc[p][1] = _mm512_setzero_ps();
             }
             for (int32_t s = 0; s < L.sources; ++s) {
-                // the rows of this source for every point of the tile: itself, then one column of the transposed
-                // neighbour table, so the P indices are adjacent
                 const float* rows[P];
-                const int32_t* column = c.columns + static_cast<std::size_t>(s == 0 ? 0 : s - 1) * c.column_stride;
-                for (int p = 0; p < P; ++p) {
-                    const int32_t idx = s == 0 ? p0 + p : column[p0 + p];
-                    rows[p]           = c.in + static_cast<std::size_t>(idx) * stride;
-                }
-                const float* w = L.pair_weights + static_cast<std::size_t>(s) * step;
+                source_rows<P, STRIDE>(c, p0, s, rows);
+                const float* w = L.interleaved_weights + static_cast<std::size_t>(s) * pairs * 32;
                 for (int32_t k = 0; k < pairs; ++k) {
-                    __m512 wv[NG];
-                    for (int g = 0; g < NG; ++g) {
-                        wv[g] = _mm512_loadu_ps(w + (static_cast<std::size_t>(k) * NG + g) * 16);
-                    }
+                    const __m512 w0 = _mm512_loadu_ps(w + static_cast<std::size_t>(k) * 32);
+                    const __m512 w1 = _mm512_loadu_ps(w + static_cast<std::size_t>(k) * 32 + 16);
                     for (int p = 0; p < P; ++p) {
                         double two;
                         std::memcpy(&two, rows[p] + 2 * k, sizeof(two));
                         const __m512 x = _mm512_castpd_ps(_mm512_set1_pd(two));
-                        for (int g = 0; g < NG; ++g) {
-                            acc[p][g] = _mm512_fmadd_ps(x, wv[g], acc[p][g]);
-                        }
+                        acc[p][0]      = _mm512_fmadd_ps(x, w0, acc[p][0]);
+                        acc[p][1]      = _mm512_fmadd_ps(x, w1, acc[p][1]);
                     }
                 }
             }
-            // fold the odd lanes onto the even ones and gather the even lanes in unit order
+            // fold the odd lanes onto the even ones and gather the even lanes in unit order, one vector per point
             const __m512i evens = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
-            int p               = 0;
-            if constexpr (NG == 2) {
-                // 16 units: one vector per point
-                const __m512 bias = _mm512_loadu_ps(L.biases);
-                for (; p < P; ++p) {
-                    const __m512 a  = _mm512_add_ps(acc[p][0], _mm512_permute_ps(acc[p][0], 0xB1));
-                    const __m512 b  = _mm512_add_ps(acc[p][1], _mm512_permute_ps(acc[p][1], 0xB1));
-                    __m512 units[1] = {_mm512_add_ps(_mm512_permutex2var_ps(a, evens, b), bias)};
-                    activate_store<Z16, 1, A>(L, units, c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
-                }
-            } else {
-                // 8 units: two points share one vector for the activation (their output rows are adjacent), a lone
-                // point uses 8 lanes
-                if (c.out_stride == 8 && A != Activation::SOFTMAX) {
-                    const __m512 folded_bias = _mm512_broadcast_f32x8(_mm256_loadu_ps(L.biases));
-                    for (; p + 1 < P; p += 2) {
-                        const __m512 a = _mm512_add_ps(acc[p][0], _mm512_permute_ps(acc[p][0], 0xB1));
-                        const __m512 b = _mm512_add_ps(acc[p + 1][0], _mm512_permute_ps(acc[p + 1][0], 0xB1));
-                        __m512 both[1] = {_mm512_add_ps(_mm512_permutex2var_ps(a, evens, b), folded_bias)};
-                        activate_store<Z16, 1, A>(L, both, c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
-                    }
-                }
-                const __m256 bias = _mm256_loadu_ps(L.biases);
-                for (; p < P; ++p) {
-                    const __m512 folded = _mm512_add_ps(acc[p][0], _mm512_permute_ps(acc[p][0], 0xB1));
-                    __m256 units[1]     = {
-                            _mm256_add_ps(_mm512_castps512_ps256(_mm512_permutexvar_ps(evens, folded)), bias)};
-                    activate_store<Y8, 1, A>(L, units, c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
-                }
+            const __m512 bias   = _mm512_loadu_ps(L.biases);
+            for (int p = 0; p < P; ++p) {
+                const __m512 a  = _mm512_add_ps(acc[p][0], _mm512_permute_ps(acc[p][0], 0xB1));
+                const __m512 b  = _mm512_add_ps(acc[p][1], _mm512_permute_ps(acc[p][1], 0xB1));
+                __m512 units[1] = {_mm512_add_ps(_mm512_permutex2var_ps(a, evens, b), bias)};
+                activate_store<Z16, 1, A>(L, units, c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
             }
         }
 
-        template <int NG, int P, int STRIDE, Activation A>
-        void run_pairs_with(const LayerCall& c) {
+        // 8-wide layers from channel quads: four adjacent input channels are broadcast as one 128-bit group against
+        // two weight vectors per quad (vector g: lane 4u + j holds W[4k + j][4g + u]), so each broadcast feeds two
+        // FMAs of 16 useful lanes. The four partial sums of each unit are added at the end, two points per vector.
+        template <int P, int STRIDE, Activation A>
+        inline __attribute__((always_inline)) void tile_quads8(const LayerCall& c, int32_t p0) {
+            const PackedLayer& L = *c.layer;
+            const int32_t quads  = (L.inputs + 3) / 4;
+            __m512 acc[P][2];
+            for (int p = 0; p < P; ++p) {
+                acc[p][0] = _mm512_setzero_ps();
+                acc[p][1] = _mm512_setzero_ps();
+            }
+            for (int32_t s = 0; s < L.sources; ++s) {
+                const float* rows[P];
+                source_rows<P, STRIDE>(c, p0, s, rows);
+                const float* w = L.interleaved_weights + static_cast<std::size_t>(s) * quads * 32;
+                for (int32_t k = 0; k < quads; ++k) {
+                    const __m512 w0 = _mm512_loadu_ps(w + static_cast<std::size_t>(k) * 32);
+                    const __m512 w1 = _mm512_loadu_ps(w + static_cast<std::size_t>(k) * 32 + 16);
+                    for (int p = 0; p < P; ++p) {
+                        const __m512 x = _mm512_broadcast_f32x4(_mm_loadu_ps(rows[p] + 4 * k));
+                        acc[p][0]      = _mm512_fmadd_ps(x, w0, acc[p][0]);
+                        acc[p][1]      = _mm512_fmadd_ps(x, w1, acc[p][1]);
+                    }
+                }
+            }
+            // adjacent lanes summed twice: (unit, channel) -> (unit, half) for each point, then (unit) for two
+            const __m512i lo  = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+            const __m512i hi  = _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31);
+            const __m512 bias = _mm512_broadcast_f32x8(_mm256_loadu_ps(L.biases));
+            const auto halves = [&](int p) {
+                return _mm512_add_ps(_mm512_permutex2var_ps(acc[p][0], lo, acc[p][1]),
+                                     _mm512_permutex2var_ps(acc[p][0], hi, acc[p][1]));
+            };
+            int p = 0;
+            if (c.out_stride == 8 && A != Activation::SOFTMAX) {
+                // two points share one vector for the activation: their output rows are adjacent
+                for (; p + 1 < P; p += 2) {
+                    const __m512 a = halves(p);
+                    const __m512 b = halves(p + 1);
+                    __m512 both[1] = {_mm512_add_ps(
+                        _mm512_add_ps(_mm512_permutex2var_ps(a, lo, b), _mm512_permutex2var_ps(a, hi, b)), bias)};
+                    activate_store<Z16, 1, A>(L, both, c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
+                }
+            }
+            for (; p < P; ++p) {
+                const __m512 a   = halves(p);
+                const __m512 one = _mm512_add_ps(
+                    _mm512_add_ps(_mm512_permutex2var_ps(a, lo, a), _mm512_permutex2var_ps(a, hi, a)), bias);
+                __m256 units[1] = {_mm512_castps512_ps256(one)};
+                activate_store<Y8, 1, A>(L, units, c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
+            }
+        }
+
+        // 16- or 8-wide tiles of P points, then pairs and single points at the end of the range
+        template <int WIDTH, int P, int STRIDE, Activation A>
+        inline __attribute__((always_inline)) void tile_interleaved(const LayerCall& c, int32_t p0) {
+            if constexpr (WIDTH == 16) {
+                tile_pairs16<P, STRIDE, A>(c, p0);
+            } else {
+                tile_quads8<P, STRIDE, A>(c, p0);
+            }
+        }
+
+        template <int WIDTH, int P, int STRIDE, Activation A>
+        void run_interleaved_with(const LayerCall& c) {
             int32_t p = c.begin;
             for (; p + P <= c.end; p += P) {
-                tile_pairs<NG, P, STRIDE, A>(c, p);
+                tile_interleaved<WIDTH, P, STRIDE, A>(c, p);
             }
             for (; p + 2 <= c.end; p += 2) {
-                tile_pairs<NG, 2, STRIDE, A>(c, p);
+                tile_interleaved<WIDTH, 2, STRIDE, A>(c, p);
             }
             for (; p < c.end; ++p) {
-                tile_pairs<NG, 1, STRIDE, A>(c, p);
+                tile_interleaved<WIDTH, 1, STRIDE, A>(c, p);
             }
         }
 
-        template <int NG, int P, Activation A>
-        void run_pairs_stride(const LayerCall& c) {
+        template <int WIDTH, int P, Activation A>
+        void run_interleaved_stride(const LayerCall& c) {
             switch (c.in_stride) {
                 case 4:
-                    run_pairs_with<NG, P, 4, A>(c);
+                    run_interleaved_with<WIDTH, P, 4, A>(c);
                     break;
                 case 8:
-                    run_pairs_with<NG, P, 8, A>(c);
+                    run_interleaved_with<WIDTH, P, 8, A>(c);
                     break;
                 case 16:
-                    run_pairs_with<NG, P, 16, A>(c);
+                    run_interleaved_with<WIDTH, P, 16, A>(c);
                     break;
                 default:
-                    run_pairs_with<NG, P, 0, A>(c);
+                    run_interleaved_with<WIDTH, P, 0, A>(c);
                     break;
             }
         }
 
-        template <int NG, int P>
-        void run_pairs(const LayerCall& c) {
+        template <int WIDTH, int P>
+        void run_interleaved(const LayerCall& c) {
             switch (c.layer->activation) {
                 case Activation::IDENTITY:
-                    run_pairs_stride<NG, P, Activation::IDENTITY>(c);
+                    run_interleaved_stride<WIDTH, P, Activation::IDENTITY>(c);
                     break;
                 case Activation::RELU:
-                    run_pairs_stride<NG, P, Activation::RELU>(c);
+                    run_interleaved_stride<WIDTH, P, Activation::RELU>(c);
                     break;
                 case Activation::SELU:
-                    run_pairs_stride<NG, P, Activation::SELU>(c);
+                    run_interleaved_stride<WIDTH, P, Activation::SELU>(c);
                     break;
                 case Activation::TANH:
-                    run_pairs_stride<NG, P, Activation::TANH>(c);
+                    run_interleaved_stride<WIDTH, P, Activation::TANH>(c);
                     break;
                 case Activation::SIGMOID:
-                    run_pairs_stride<NG, P, Activation::SIGMOID>(c);
+                    run_interleaved_stride<WIDTH, P, Activation::SIGMOID>(c);
                     break;
                 case Activation::SOFTMAX:
-                    run_pairs_stride<NG, P, Activation::SOFTMAX>(c);
+                    run_interleaved_stride<WIDTH, P, Activation::SOFTMAX>(c);
                     break;
             }
         }
