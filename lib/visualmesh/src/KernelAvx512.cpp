@@ -12,9 +12,9 @@ namespace kestrel::visualmesh::detail {
         // 16 useful lanes per FMA from interleaved channel pairs (16 wide) or quads (8 wide), two FMAs per broadcast
         if (c.layer->interleaved_weights != nullptr && (up == 16 || up == 8)) {
             if (up == 16) {
-                run_interleaved<16, 12>(c);
+                run_interleaved<16, 8>(c);
             } else {
-                run_interleaved<8, 12>(c);
+                run_interleaved<8, 8>(c);
             }
             return;
         }

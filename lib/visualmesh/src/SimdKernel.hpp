@@ -261,11 +261,12 @@ namespace kestrel::visualmesh::detail {
         // lanes carry channel 2k and odd lanes channel 2k + 1, against two weight vectors per pair (vector g: lane
         // 2u + h holds W[2k + h][8g + u]). Every FMA does 16 useful lanes and each broadcast load feeds two FMAs,
         // which leaves load slots for the gather. The two partial sums of each unit are added once per point at the
-        // end. STRIDE is the input row stride when known at compile time (0: read it from the call).
-        template <int P, int STRIDE, Activation A>
+        // end. STRIDE is the input row stride and GROUPS the number of channel pairs when known at compile time (0:
+        // from the call), so the common shapes get fully unrolled loops.
+        template <int P, int STRIDE, int GROUPS, Activation A>
         inline __attribute__((always_inline)) void tile_pairs16(const LayerCall& c, int32_t p0) {
             const PackedLayer& L = *c.layer;
-            const int32_t pairs  = (L.inputs + 1) / 2;
+            const int32_t pairs  = GROUPS != 0 ? GROUPS : (L.inputs + 1) / 2;
             __m512 acc[P][2];
             for (int p = 0; p < P; ++p) {
                 acc[p][0] = _mm512_setzero_ps();
@@ -301,10 +302,10 @@ namespace kestrel::visualmesh::detail {
         // 8-wide layers from channel quads: four adjacent input channels are broadcast as one 128-bit group against
         // two weight vectors per quad (vector g: lane 4u + j holds W[4k + j][4g + u]), so each broadcast feeds two
         // FMAs of 16 useful lanes. The four partial sums of each unit are added at the end, two points per vector.
-        template <int P, int STRIDE, Activation A>
+        template <int P, int STRIDE, int GROUPS, Activation A>
         inline __attribute__((always_inline)) void tile_quads8(const LayerCall& c, int32_t p0) {
             const PackedLayer& L = *c.layer;
-            const int32_t quads  = (L.inputs + 3) / 4;
+            const int32_t quads  = GROUPS != 0 ? GROUPS : (L.inputs + 3) / 4;
             __m512 acc[P][2];
             for (int p = 0; p < P; ++p) {
                 acc[p][0] = _mm512_setzero_ps();
@@ -353,26 +354,38 @@ namespace kestrel::visualmesh::detail {
         }
 
         // 16- or 8-wide tiles of P points, then pairs and single points at the end of the range
-        template <int WIDTH, int P, int STRIDE, Activation A>
+        template <int WIDTH, int P, int STRIDE, int GROUPS, Activation A>
         inline __attribute__((always_inline)) void tile_interleaved(const LayerCall& c, int32_t p0) {
             if constexpr (WIDTH == 16) {
-                tile_pairs16<P, STRIDE, A>(c, p0);
+                tile_pairs16<P, STRIDE, GROUPS, A>(c, p0);
             } else {
-                tile_quads8<P, STRIDE, A>(c, p0);
+                tile_quads8<P, STRIDE, GROUPS, A>(c, p0);
             }
         }
 
-        template <int WIDTH, int P, int STRIDE, Activation A>
+        template <int WIDTH, int P, int STRIDE, int GROUPS, Activation A>
         void run_interleaved_with(const LayerCall& c) {
             int32_t p = c.begin;
             for (; p + P <= c.end; p += P) {
-                tile_interleaved<WIDTH, P, STRIDE, A>(c, p);
+                tile_interleaved<WIDTH, P, STRIDE, GROUPS, A>(c, p);
             }
             for (; p + 2 <= c.end; p += 2) {
-                tile_interleaved<WIDTH, 2, STRIDE, A>(c, p);
+                tile_interleaved<WIDTH, 2, STRIDE, GROUPS, A>(c, p);
             }
             for (; p < c.end; ++p) {
-                tile_interleaved<WIDTH, 1, STRIDE, A>(c, p);
+                tile_interleaved<WIDTH, 1, STRIDE, GROUPS, A>(c, p);
+            }
+        }
+
+        // a compile-time stride, and channel-group count where the layer's inputs fill the stride's groups
+        template <int WIDTH, int P, int STRIDE, Activation A>
+        void run_interleaved_groups(const LayerCall& c) {
+            constexpr int32_t G    = WIDTH == 16 ? 2 : 4;
+            constexpr int32_t FULL = (STRIDE + G - 1) / G;
+            if ((c.layer->inputs + G - 1) / G == FULL) {
+                run_interleaved_with<WIDTH, P, STRIDE, FULL, A>(c);
+            } else {
+                run_interleaved_with<WIDTH, P, STRIDE, 0, A>(c);
             }
         }
 
@@ -380,16 +393,16 @@ namespace kestrel::visualmesh::detail {
         void run_interleaved_stride(const LayerCall& c) {
             switch (c.in_stride) {
                 case 4:
-                    run_interleaved_with<WIDTH, P, 4, A>(c);
+                    run_interleaved_groups<WIDTH, P, 4, A>(c);
                     break;
                 case 8:
-                    run_interleaved_with<WIDTH, P, 8, A>(c);
+                    run_interleaved_groups<WIDTH, P, 8, A>(c);
                     break;
                 case 16:
-                    run_interleaved_with<WIDTH, P, 16, A>(c);
+                    run_interleaved_groups<WIDTH, P, 16, A>(c);
                     break;
                 default:
-                    run_interleaved_with<WIDTH, P, 0, A>(c);
+                    run_interleaved_with<WIDTH, P, 0, 0, A>(c);
                     break;
             }
         }
