@@ -299,6 +299,23 @@ namespace kestrel::visualmesh::detail {
             }
         }
 
+        // softmax of two points of up to 8 units each, one per 256-bit half, over the real units only (padded lanes
+        // are 0 coming out)
+        inline __m512 softmax_two_points(__m512 x, int32_t units) {
+            const auto one  = static_cast<uint32_t>((1U << units) - 1U);
+            const auto real = static_cast<__mmask16>(one | (one << 8));
+            x               = _mm512_mask_blend_ps(real, _mm512_set1_ps(-std::numeric_limits<float>::infinity()), x);
+            // the maximum and later the sum of each half in all its lanes: swap neighbours, pairs, then 128-bit lanes
+            __m512 top     = _mm512_max_ps(x, _mm512_permute_ps(x, 0xB1));
+            top            = _mm512_max_ps(top, _mm512_permute_ps(top, 0x4E));
+            top            = _mm512_max_ps(top, _mm512_shuffle_f32x4(top, top, 0xB1));
+            const __m512 e = _mm512_maskz_mov_ps(real, vexp<Z16>(_mm512_sub_ps(x, top)));
+            __m512 sum     = _mm512_add_ps(e, _mm512_permute_ps(e, 0xB1));
+            sum            = _mm512_add_ps(sum, _mm512_permute_ps(sum, 0x4E));
+            sum            = _mm512_add_ps(sum, _mm512_shuffle_f32x4(sum, sum, 0xB1));
+            return _mm512_div_ps(e, sum);
+        }
+
         // 8-wide layers from channel quads: four adjacent input channels are broadcast as one 128-bit group against
         // two weight vectors per quad (vector g: lane 4u + j holds W[4k + j][4g + u]), so each broadcast feeds two
         // FMAs of 16 useful lanes. The four partial sums of each unit are added at the end, two points per vector.
@@ -334,14 +351,19 @@ namespace kestrel::visualmesh::detail {
                                      _mm512_permutex2var_ps(acc[p][0], hi, acc[p][1]));
             };
             int p = 0;
-            if (c.out_stride == 8 && A != Activation::SOFTMAX) {
+            if (c.out_stride == 8) {
                 // two points share one vector for the activation: their output rows are adjacent
                 for (; p + 1 < P; p += 2) {
                     const __m512 a = halves(p);
                     const __m512 b = halves(p + 1);
                     __m512 both[1] = {_mm512_add_ps(
                         _mm512_add_ps(_mm512_permutex2var_ps(a, lo, b), _mm512_permutex2var_ps(a, hi, b)), bias)};
-                    activate_store<Z16, 1, A>(L, both, c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
+                    float* out     = c.out + static_cast<std::size_t>(p0 + p) * c.out_stride;
+                    if constexpr (A == Activation::SOFTMAX) {
+                        _mm512_storeu_ps(out, softmax_two_points(both[0], L.units));
+                    } else {
+                        activate_store<Z16, 1, A>(L, both, out);
+                    }
                 }
             }
             for (; p < P; ++p) {
