@@ -192,6 +192,26 @@ namespace kestrel::visualmesh {
             expect_matches_reference(model, f.points, image);
         }
 
+        TEST(FastEngine, PartlyFilledChannelGroupsMatchReference) {
+            // inputs that fill only part of the interleaved kernels' channel groups: 4 and 5 channels in rows of 8
+            // into 8- and 16-wide layers, and an odd row count for the ends of the tiles
+            const Frame f     = make_frame(MeshModel::RING6, 7.0);
+            const auto pixels = test_image(640, 480, 3, 15);
+            const ImageView image{pixels.data(), 640, 480, 0, PixelFormat::RGB};
+            std::mt19937 rng(104);
+            const MeshSetParams mesh{BALL, 0.4, 0.6, 6.0, 0.25, 7.0, MeshModel::RING6};
+            Model model = random_model(mesh, CLASSES, {4, 8, 5, 16, 8, 5}, Activation::SELU, Activation::SOFTMAX, rng);
+            for (Layer& layer : model.layers) {
+                for (float& b : layer.biases) {
+                    b = std::uniform_real_distribution<float>(-0.5F, 0.5F)(rng);
+                }
+            }
+            ASSERT_EQ(validate(model), "");
+            ASSERT_EQ((f.points.size() + 1) % 2, 1)
+                << f.points.size() << " points: choose a distance for an odd row count";
+            expect_matches_reference(model, f.points, image);
+        }
+
         TEST(FastEngine, RepeatedCallsGiveIdenticalOutputs) {
             const Frame f     = make_frame(MeshModel::RING6, 10.0);
             const auto pixels = test_image(640, 480, 3, 14);
