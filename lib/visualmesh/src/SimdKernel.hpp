@@ -328,17 +328,40 @@ namespace kestrel::visualmesh::detail {
                 acc[p][0] = _mm512_setzero_ps();
                 acc[p][1] = _mm512_setzero_ps();
             }
-            for (int32_t s = 0; s < L.sources; ++s) {
-                const float* rows[P];
-                source_rows<P, STRIDE>(c, p0, s, rows);
-                const float* w = L.interleaved_weights + static_cast<std::size_t>(s) * quads * 32;
-                for (int32_t k = 0; k < quads; ++k) {
-                    const __m512 w0 = _mm512_loadu_ps(w + static_cast<std::size_t>(k) * 32);
-                    const __m512 w1 = _mm512_loadu_ps(w + static_cast<std::size_t>(k) * 32 + 16);
+            if constexpr (GROUPS != 0 && GROUPS <= 4) {
+                // few quads: the source's weights stay in registers and each point's row is used at once, so only
+                // one row address is live at a time
+                for (int32_t s = 0; s < L.sources; ++s) {
+                    const float* w = L.interleaved_weights + static_cast<std::size_t>(s) * GROUPS * 32;
+                    __m512 wv[GROUPS][2];
+                    for (int k = 0; k < GROUPS; ++k) {
+                        wv[k][0] = _mm512_loadu_ps(w + k * 32);
+                        wv[k][1] = _mm512_loadu_ps(w + k * 32 + 16);
+                    }
+                    const int32_t* column = c.columns + static_cast<std::size_t>(s == 0 ? 0 : s - 1) * c.column_stride;
                     for (int p = 0; p < P; ++p) {
-                        const __m512 x = _mm512_broadcast_f32x4(_mm_loadu_ps(rows[p] + 4 * k));
-                        acc[p][0]      = _mm512_fmadd_ps(x, w0, acc[p][0]);
-                        acc[p][1]      = _mm512_fmadd_ps(x, w1, acc[p][1]);
+                        const int32_t idx = s == 0 ? p0 + p : column[p0 + p];
+                        const float* row  = c.in + static_cast<std::size_t>(idx) * STRIDE;
+                        for (int k = 0; k < GROUPS; ++k) {
+                            const __m512 x = _mm512_broadcast_f32x4(_mm_loadu_ps(row + 4 * k));
+                            acc[p][0]      = _mm512_fmadd_ps(x, wv[k][0], acc[p][0]);
+                            acc[p][1]      = _mm512_fmadd_ps(x, wv[k][1], acc[p][1]);
+                        }
+                    }
+                }
+            } else {
+                for (int32_t s = 0; s < L.sources; ++s) {
+                    const float* rows[P];
+                    source_rows<P, STRIDE>(c, p0, s, rows);
+                    const float* w = L.interleaved_weights + static_cast<std::size_t>(s) * quads * 32;
+                    for (int32_t k = 0; k < quads; ++k) {
+                        const __m512 w0 = _mm512_loadu_ps(w + static_cast<std::size_t>(k) * 32);
+                        const __m512 w1 = _mm512_loadu_ps(w + static_cast<std::size_t>(k) * 32 + 16);
+                        for (int p = 0; p < P; ++p) {
+                            const __m512 x = _mm512_broadcast_f32x4(_mm_loadu_ps(rows[p] + 4 * k));
+                            acc[p][0]      = _mm512_fmadd_ps(x, w0, acc[p][0]);
+                            acc[p][1]      = _mm512_fmadd_ps(x, w1, acc[p][1]);
+                        }
                     }
                 }
             }
