@@ -6,6 +6,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdlib>
+#include <limits>
 #include <mutex>
 #include <new>
 #include <stdexcept>
@@ -331,13 +332,14 @@ namespace kestrel::visualmesh {
             for (int32_t i = begin; i < end; ++i) {
                 features[0].data()[static_cast<std::size_t>(i) * INPUT_STRIDE + 3] = 0.0F;
             }
-            // this block's part of the transposed neighbour table: a tile's indices for one slot are then adjacent
+            // this block's part of the transposed neighbour table, as byte offsets of 4-float rows: a tile's offsets
+            // for one slot are then adjacent and each row address is one scaled operand
             const int32_t slots       = points->slots;
             const int32_t* neighbours = points->neighbours.data();
             for (int32_t s = 0; s < slots; ++s) {
                 int32_t* column = columns.data() + static_cast<std::size_t>(s) * column_stride;
                 for (int32_t i = begin; i < end; ++i) {
-                    column[i] = neighbours[static_cast<std::size_t>(i) * slots + s];
+                    column[i] = neighbours[static_cast<std::size_t>(i) * slots + s] * 16;
                 }
             }
             if (thread_count > 1) {
@@ -382,6 +384,10 @@ namespace kestrel::visualmesh {
 
         std::span<const float> run(const OnScreen& p, const ImageView& im) {
             detail::check_frame("FastEngine", model, p, im);
+            if (p.size() >= std::numeric_limits<int32_t>::max() / 64) {
+                throw std::invalid_argument("FastEngine: " + std::to_string(p.size()) +
+                                            " points is beyond the neighbour table's 32-bit byte offsets");
+            }
             const auto start       = std::chrono::steady_clock::now();
             const double start_cpu = thread_cpu_seconds();
             points                 = &p;

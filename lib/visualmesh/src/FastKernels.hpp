@@ -34,10 +34,12 @@ namespace kestrel::visualmesh::detail {
         int32_t out_stride        = 0;
         const int32_t* neighbours = nullptr;  // (n + 1) x slots
         int32_t slots             = 0;
-        const int32_t* columns    = nullptr;  // the same table transposed: slot s of point i at s * column_stride + i
-        int32_t column_stride     = 0;
-        int32_t begin             = 0;
-        int32_t end               = 0;
+        // the same table transposed, slot s of point i at s * column_stride + i, as byte offsets at a row stride of
+        // 4 floats (index x 16): a layer with input stride S scales them by S / 4 inside the address
+        const int32_t* columns = nullptr;
+        int32_t column_stride  = 0;
+        int32_t begin          = 0;
+        int32_t end            = 0;
     };
 
     void run_layer_scalar(const LayerCall& call);

@@ -242,18 +242,30 @@ namespace kestrel::visualmesh::detail {
         }
 
 #ifdef __AVX512F__
-        // the rows of one source for the P points of a tile: the points themselves, then one column of the
-        // transposed neighbour table, so the P indices are adjacent in memory
+        // the row of input point `offset` (a byte offset at a row stride of 4 floats, see LayerCall::columns) at
+        // the layer's stride, as one scaled address
+        template <int STRIDE>
+        inline __attribute__((always_inline)) const float* row_at(const LayerCall& c, int32_t offset) {
+            static_assert(STRIDE % 4 == 0);
+            const std::ptrdiff_t scale = STRIDE != 0 ? STRIDE / 4 : c.in_stride / 4;
+            // byte arithmetic keeps the address one scaled operand
+            return reinterpret_cast<const float*>(reinterpret_cast<const char*>(c.in) + offset * scale);
+        }
+
+        // the byte offsets of one source for the tile from p0: the points themselves, then one column of the
+        // transposed neighbour table, so the tile's offsets are adjacent in memory
+        inline __attribute__((always_inline)) const int32_t* source_column(const LayerCall& c, int32_t s, int32_t p0) {
+            return c.columns + static_cast<std::size_t>(s == 0 ? 0 : s - 1) * c.column_stride + p0;
+        }
+
         template <int P, int STRIDE>
         inline __attribute__((always_inline)) void source_rows(const LayerCall& c,
                                                                int32_t p0,
                                                                int32_t s,
                                                                const float* (&rows)[P]) {
-            const int32_t stride  = STRIDE != 0 ? STRIDE : c.in_stride;
-            const int32_t* column = c.columns + static_cast<std::size_t>(s == 0 ? 0 : s - 1) * c.column_stride;
+            const int32_t* column = source_column(c, s, p0);
             for (int p = 0; p < P; ++p) {
-                const int32_t idx = s == 0 ? p0 + p : column[p0 + p];
-                rows[p]           = c.in + static_cast<std::size_t>(idx) * stride;
+                rows[p] = row_at<STRIDE>(c, s == 0 ? (p0 + p) * 16 : column[p]);
             }
         }
 
@@ -338,10 +350,9 @@ namespace kestrel::visualmesh::detail {
                         wv[k][0] = _mm512_loadu_ps(w + k * 32);
                         wv[k][1] = _mm512_loadu_ps(w + k * 32 + 16);
                     }
-                    const int32_t* column = c.columns + static_cast<std::size_t>(s == 0 ? 0 : s - 1) * c.column_stride;
+                    const int32_t* column = source_column(c, s, p0);
                     for (int p = 0; p < P; ++p) {
-                        const int32_t idx = s == 0 ? p0 + p : column[p0 + p];
-                        const float* row  = c.in + static_cast<std::size_t>(idx) * STRIDE;
+                        const float* row = row_at<STRIDE>(c, s == 0 ? (p0 + p) * 16 : column[p]);
                         for (int k = 0; k < GROUPS; ++k) {
                             const __m512 x = _mm512_broadcast_f32x4(_mm_loadu_ps(row + 4 * k));
                             acc[p][0]      = _mm512_fmadd_ps(x, wv[k][0], acc[p][0]);
