@@ -10,7 +10,7 @@ namespace kestrel::visualmesh::detail {
     void run_layer_avx512(const LayerCall& c) {
         const int32_t up = c.layer->padded_units;
         // 16 useful lanes per FMA from interleaved channel pairs (16 wide) or quads (8 wide), two FMAs per broadcast
-        if (c.layer->interleaved_weights != nullptr && (up == 16 || up == 8)) {
+        if (c.layer->interleaved_weights != nullptr && (up == 16 || (up == 8 && c.out_stride == 8))) {
             if (up == 16) {
                 run_interleaved<16, 8>(c);
             } else {

@@ -330,7 +330,8 @@ namespace kestrel::visualmesh::detail {
 
         // 8-wide layers from channel quads: four adjacent input channels are broadcast as one 128-bit group against
         // two weight vectors per quad (vector g: lane 4u + j holds W[4k + j][4g + u]), so each broadcast feeds two
-        // FMAs of 16 useful lanes. The four partial sums of each unit are added at the end, two points per vector.
+        // FMAs of 16 useful lanes. The four partial sums of each unit are added at the end, two points per vector;
+        // the output rows must be 8 floats apart.
         template <int P, int STRIDE, int GROUPS, Activation A>
         inline __attribute__((always_inline)) void tile_quads8(const LayerCall& c, int32_t p0) {
             const PackedLayer& L = *c.layer;
@@ -384,20 +385,19 @@ namespace kestrel::visualmesh::detail {
                 return _mm512_add_ps(_mm512_permutex2var_ps(acc[p][0], lo, acc[p][1]),
                                      _mm512_permutex2var_ps(acc[p][0], hi, acc[p][1]));
             };
+            // two points share one vector for the activation: their output rows are adjacent (the caller
+            // guarantees an output stride of 8)
             int p = 0;
-            if (c.out_stride == 8) {
-                // two points share one vector for the activation: their output rows are adjacent
-                for (; p + 1 < P; p += 2) {
-                    const __m512 a = halves(p);
-                    const __m512 b = halves(p + 1);
-                    __m512 both[1] = {_mm512_add_ps(
-                        _mm512_add_ps(_mm512_permutex2var_ps(a, lo, b), _mm512_permutex2var_ps(a, hi, b)), bias)};
-                    float* out     = c.out + static_cast<std::size_t>(p0 + p) * c.out_stride;
-                    if constexpr (A == Activation::SOFTMAX) {
-                        _mm512_storeu_ps(out, softmax_two_points(both[0], L.units));
-                    } else {
-                        activate_store<Z16, 1, A>(L, both, out);
-                    }
+            for (; p + 1 < P; p += 2) {
+                const __m512 a = halves(p);
+                const __m512 b = halves(p + 1);
+                __m512 both[1] = {_mm512_add_ps(
+                    _mm512_add_ps(_mm512_permutex2var_ps(a, lo, b), _mm512_permutex2var_ps(a, hi, b)), bias)};
+                float* out     = c.out + static_cast<std::size_t>(p0 + p) * 8;
+                if constexpr (A == Activation::SOFTMAX) {
+                    _mm512_storeu_ps(out, softmax_two_points(both[0], L.units));
+                } else {
+                    activate_store<Z16, 1, A>(L, both, out);
                 }
             }
             for (; p < P; ++p) {
@@ -405,7 +405,7 @@ namespace kestrel::visualmesh::detail {
                 const __m512 one = _mm512_add_ps(
                     _mm512_add_ps(_mm512_permutex2var_ps(a, lo, a), _mm512_permutex2var_ps(a, hi, a)), bias);
                 __m256 units[1] = {_mm512_castps512_ps256(one)};
-                activate_store<Y8, 1, A>(L, units, c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
+                activate_store<Y8, 1, A>(L, units, c.out + static_cast<std::size_t>(p0 + p) * 8);
             }
         }
 
