@@ -332,8 +332,16 @@ namespace kestrel::visualmesh {
             for (int32_t i = begin; i < end; ++i) {
                 features[0].data()[static_cast<std::size_t>(i) * INPUT_STRIDE + 3] = 0.0F;
             }
+            if (thread_count > 1) {
+                barrier.arrive_and_wait();
+            }
+            if (t == 0) {
+                sampled_at     = std::chrono::steady_clock::now();
+                sampled_at_cpu = thread_cpu_seconds();
+            }
             // this block's part of the transposed neighbour table, as byte offsets of 4-float rows: a tile's offsets
-            // for one slot are then adjacent and each row address is one scaled operand
+            // for one slot are then adjacent and each row address is one scaled operand. Each thread reads only its
+            // own block's columns, so no barrier; it is gather work and counts in the layers' time
             const int32_t slots       = points->slots;
             const int32_t* neighbours = points->neighbours.data();
             for (int32_t s = 0; s < slots; ++s) {
@@ -341,13 +349,6 @@ namespace kestrel::visualmesh {
                 for (int32_t i = begin; i < end; ++i) {
                     column[i] = neighbours[static_cast<std::size_t>(i) * slots + s] * 16;
                 }
-            }
-            if (thread_count > 1) {
-                barrier.arrive_and_wait();
-            }
-            if (t == 0) {
-                sampled_at     = std::chrono::steady_clock::now();
-                sampled_at_cpu = thread_cpu_seconds();
             }
             // layers, ping-ponging between the two feature buffers
             for (std::size_t l = 0; l < layers.size(); ++l) {
