@@ -201,47 +201,6 @@ namespace kestrel::visualmesh::detail {
             }
         }
 
-        template <class V, int NV, int P, Activation A>
-        inline __attribute__((always_inline)) void tile(const LayerCall& c, int32_t p0) {
-            using T              = typename V::type;
-            const PackedLayer& L = *c.layer;
-            const int32_t C      = L.inputs;
-            const int32_t up     = L.padded_units;
-            T acc[P][NV];
-            for (int v = 0; v < NV; ++v) {
-                const T b = V::load(L.biases + v * V::WIDTH);
-                for (int p = 0; p < P; ++p) {
-                    acc[p][v] = b;
-                }
-            }
-            for (int32_t s = 0; s < L.sources; ++s) {
-                // the rows of this source for every point of the tile: itself, then its neighbours in slot order
-                const float* rows[P];
-                for (int p = 0; p < P; ++p) {
-                    const int32_t idx =
-                        s == 0 ? p0 + p : c.neighbours[static_cast<std::size_t>(p0 + p) * c.slots + (s - 1)];
-                    rows[p] = c.in + static_cast<std::size_t>(idx) * c.in_stride;
-                }
-                const float* w = L.weights + static_cast<std::size_t>(s) * C * up;
-                for (int32_t ch = 0; ch < C; ++ch) {
-                    T wv[NV];
-                    for (int v = 0; v < NV; ++v) {
-                        wv[v] = V::load(w + static_cast<std::size_t>(ch) * up + v * V::WIDTH);
-                    }
-                    for (int p = 0; p < P; ++p) {
-                        const T x = V::set1(rows[p][ch]);
-                        for (int v = 0; v < NV; ++v) {
-                            acc[p][v] = V::fma(x, wv[v], acc[p][v]);
-                        }
-                    }
-                }
-            }
-            for (int p = 0; p < P; ++p) {
-                activate_store<V, NV, A>(L, acc[p], c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
-            }
-        }
-
-#ifdef __AVX512F__
         // the row of input point `offset` (a byte offset at a row stride of 4 floats, see LayerCall::columns) at
         // the layer's stride, as one scaled address
         template <int STRIDE>
@@ -269,6 +228,43 @@ namespace kestrel::visualmesh::detail {
             }
         }
 
+        template <class V, int NV, int P, Activation A>
+        inline __attribute__((always_inline)) void tile(const LayerCall& c, int32_t p0) {
+            using T              = typename V::type;
+            const PackedLayer& L = *c.layer;
+            const int32_t C      = L.inputs;
+            const int32_t up     = L.padded_units;
+            T acc[P][NV];
+            for (int v = 0; v < NV; ++v) {
+                const T b = V::load(L.biases + v * V::WIDTH);
+                for (int p = 0; p < P; ++p) {
+                    acc[p][v] = b;
+                }
+            }
+            for (int32_t s = 0; s < L.sources; ++s) {
+                // the rows of this source for every point of the tile: itself, then its neighbours in slot order
+                const float* rows[P];
+                source_rows<P, 0>(c, p0, s, rows);
+                const float* w = L.weights + static_cast<std::size_t>(s) * C * up;
+                for (int32_t ch = 0; ch < C; ++ch) {
+                    T wv[NV];
+                    for (int v = 0; v < NV; ++v) {
+                        wv[v] = V::load(w + static_cast<std::size_t>(ch) * up + v * V::WIDTH);
+                    }
+                    for (int p = 0; p < P; ++p) {
+                        const T x = V::set1(rows[p][ch]);
+                        for (int v = 0; v < NV; ++v) {
+                            acc[p][v] = V::fma(x, wv[v], acc[p][v]);
+                        }
+                    }
+                }
+            }
+            for (int p = 0; p < P; ++p) {
+                activate_store<V, NV, A>(L, acc[p], c.out + static_cast<std::size_t>(p0 + p) * c.out_stride);
+            }
+        }
+
+#ifdef __AVX512F__
         // 16-wide layers from channel pairs: two adjacent input channels are broadcast as one 64-bit pair, so even
         // lanes carry channel 2k and odd lanes channel 2k + 1, against two weight vectors per pair (vector g: lane
         // 2u + h holds W[2k + h][8g + u]). Every FMA does 16 useful lanes and each broadcast load feeds two FMAs,
