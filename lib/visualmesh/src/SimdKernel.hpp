@@ -7,7 +7,8 @@
 //
 // A tile of P points keeps P x NV accumulator vectors; for every gathered source point and input channel it loads
 // one weight row (NV vectors) and, per point, broadcasts the input value into NV fused multiply-adds. The inputs are
-// read straight from the feature rows of the points and their neighbours, so nothing is copied for the gather.
+// read straight from the feature rows of the points and their neighbours, so nothing is copied for the gather; the
+// neighbours' row addresses come from the per-frame transposed offset table (LayerCall::columns).
 // With AVX-512, 16-wide layers use channel pairs instead (one 64-bit broadcast feeds two FMAs) and 8-wide layers
 // channel quads (one 128-bit broadcast feeds two FMAs), against weights interleaved by channel.
 
