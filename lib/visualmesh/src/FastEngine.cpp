@@ -286,7 +286,8 @@ namespace kestrel::visualmesh {
                                 for (int32_t u = 0; u < layer.units; ++u) {
                                     const std::size_t vec =
                                         (static_cast<std::size_t>(src) * groups + k) * 2 + u / per_vec;
-                                    out[vec * 16 + group * (u % per_vec) + j] = layer.weights[row * layer.units + u];
+                                    out[vec * 16 + static_cast<std::size_t>(group * (u % per_vec) + j)] =
+                                        layer.weights[row * layer.units + u];
                                 }
                             }
                         }

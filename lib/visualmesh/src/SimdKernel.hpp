@@ -344,14 +344,14 @@ namespace kestrel::visualmesh::detail {
                 for (int32_t s = 0; s < L.sources; ++s) {
                     const float* w = L.interleaved_weights + static_cast<std::size_t>(s) * GROUPS * 32;
                     __m512 wv[GROUPS][2];
-                    for (int k = 0; k < GROUPS; ++k) {
+                    for (std::size_t k = 0; k < GROUPS; ++k) {
                         wv[k][0] = _mm512_loadu_ps(w + k * 32);
                         wv[k][1] = _mm512_loadu_ps(w + k * 32 + 16);
                     }
                     const int32_t* column = source_column(c, s, p0);
                     for (int p = 0; p < P; ++p) {
                         const float* row = row_at<STRIDE>(c, s == 0 ? (p0 + p) * 16 : column[p]);
-                        for (int k = 0; k < GROUPS; ++k) {
+                        for (std::size_t k = 0; k < GROUPS; ++k) {
                             const __m512 x = _mm512_broadcast_f32x4(_mm_loadu_ps(row + 4 * k));
                             acc[p][0]      = _mm512_fmadd_ps(x, wv[k][0], acc[p][0]);
                             acc[p][1]      = _mm512_fmadd_ps(x, wv[k][1], acc[p][1]);
