@@ -38,12 +38,14 @@ namespace kestrel::message::motion {
     /// Skill task: get up from lying on the front, the back or a side; provided by skill/GetUp.
     struct GetUp {};
 
-    /// One servo's command.
+    /// One servo's command (a member of a BodyServos or HeadServos task; actuation/Servos turns it into a Servo<id>
+    /// task).
     struct ServoCommand {
-        int id          = 0;    ///< servo index (ServoID)
-        double position = 0.0;  ///< rad
-        double gain     = 1.0;  ///< fraction [0, 1] of the nominal position gain
-        double torque   = 1.0;  ///< fraction [0, 1]; 0 = limp
+        int id           = 0;    ///< servo index (ServoID)
+        double position  = 0.0;  ///< rad
+        double gain      = 1.0;  ///< fraction [0, 1] of the nominal position gain
+        double torque    = 1.0;  ///< fraction [0, 1]; 0 = limp
+        double goal_time = 0.0;  ///< s after the command starts at which the servo arrives; 0 = at once
     };
 
     /// Actuation task: one servo (ID = ServoID index 0..19) moves to `position`, arriving `goal_time` after the
@@ -70,12 +72,13 @@ namespace kestrel::message::motion {
         double gain          = 1.0;                       ///< fraction [0, 1] of the nominal position gain
     };
 
-    /// Actuation task: the body's servos (legs and arms) at once; provided by actuation/Servos.
+    /// Actuation task: the body's servos (legs and arms, ServoID 0..17) at once; provided by actuation/Servos, which
+    /// emits one Servo<id> task per command and is Done when all of them are.
     struct BodyServos {
         std::vector<ServoCommand> commands;  ///< (n) any subset of the servos
     };
 
-    /// Actuation task: the two head servos; provided by actuation/Servos.
+    /// Actuation task: the two head servos (ServoID 18, 19); provided by actuation/Servos like BodyServos.
     struct HeadServos {
         std::vector<ServoCommand> commands;  ///< (n) HEAD_YAW and/or HEAD_PITCH
     };

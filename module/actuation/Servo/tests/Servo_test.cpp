@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Single servos through the Director on a one-thread stepped plant: two servos driven at once by one parent each
-// ramp from their encoder angle and arrive at their own goal times; each is Done once its goal time has passed.
+// ramp from their encoder angle and arrive at their own goal times; each is Done once its goal time has passed; a
+// re-emitted goal keeps its ramp, and a second install of the module sends nothing twice.
 #include "Servo.hpp"
 
 #include <chrono>
@@ -119,6 +120,47 @@ namespace kestrel::module::actuation {
             EXPECT_LE(head_done, 0.12);
             EXPECT_GE(knee_done, 0.4 - 1e-9);
             EXPECT_LE(knee_done, 0.42);
+        }
+
+        /// Sends the same goal for the knee on every run (as a parent re-emitting its pack does).
+        class Repeater : public director::BehaviourReactor {
+        public:
+            explicit Repeater(Environment env) : BehaviourReactor(std::move(env)) {
+                on<Startup>().then([this] { emit<Task>(std::make_unique<Root>(), 1); });
+                on<Provide<Root>, Needs<Knee>, Needs<Head>, Every<100, Per<std::chrono::seconds>>>().then([this] {
+                    emit<Task>(std::make_unique<Knee>(Knee{1.0, 1.0, 1.0, 0.2}));
+                    emit<Task>(std::make_unique<Head>(Head{0.4, 1.0, 1.0, 0.2}));
+                });
+            }
+        };
+
+        TEST(Servo, TheSameGoalKeepsItsRampAndEachTargetGoesOutOncePerTick) {
+            std::vector<Sent> sent;
+            std::vector<double> batch_times;
+            PowerPlant plant(PowerPlant::stepped());
+            plant.install<director::Director>();
+            plant.install<Servo>();
+            plant.install<Servo>();  // a second install binds nothing: every target is sent once
+            plant.install<Repeater>();
+            plant.install<Recorder>(sent);
+            auto sensors            = std::make_unique<message::input::Sensors>();
+            sensors->servo_position = std::vector<double>(20, 0.0);
+            plant.emit(std::move(sensors));
+            plant.start();
+            plant.advance_to(Clock::time_point(500ms));
+
+            // one ramp from 0 s despite the task being re-emitted every tick
+            EXPECT_NEAR(at(sent, 12, 0.1)->position, 0.5, 1e-9);
+            EXPECT_NEAR(at(sent, 19, 0.1)->position, 0.2, 1e-9);
+            EXPECT_NEAR(at(sent, 12, 0.2)->position, 1.0, 1e-9);
+            // a target per servo and tick (no duplicates), nothing once both have arrived
+            for (std::size_t i = 0; i < sent.size(); ++i) {
+                for (std::size_t j = i + 1; j < sent.size(); ++j) {
+                    EXPECT_FALSE(std::abs(sent[i].time - sent[j].time) < 1e-9 && sent[i].target.id == sent[j].target.id)
+                        << "servo " << sent[i].target.id << " twice at " << sent[i].time;
+                }
+            }
+            EXPECT_LE(sent.back().time, 0.2 + 1e-9);
         }
 
     }  // namespace

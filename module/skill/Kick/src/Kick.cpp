@@ -38,6 +38,15 @@ namespace kestrel::module::skill {
            Every<100, Per<std::chrono::seconds>>>()
             .then("kick", [this, state](const KickTask& task, RunReason reason) {
                 State& s = *state;
+                // the servo group's Done changes nothing; after the script only a new task kicks again
+                if (reason == RunReason::SUBTASK_DONE) {
+                    emit<Task>(std::make_unique<Continue>());
+                    return;
+                }
+                if (reason != RunReason::NEW_TASK && !s.timeline) {
+                    emit<Task>(std::make_unique<director::Done>());
+                    return;
+                }
                 if (reason == RunReason::NEW_TASK || !s.timeline) {
                     // the foot on the ball's side kicks; the script starts from where the joints are
                     std::array<std::string_view, nugus::SERVO_COUNT> names{};
@@ -59,8 +68,9 @@ namespace kestrel::module::skill {
                 }
                 std::vector<script::Setpoint> sp(nugus::SERVO_COUNT);
                 s.timeline->sample(t, sp);
+                // the body only: the head stays with whoever looks
                 auto body = std::make_unique<BodyServos>();
-                for (std::size_t i = 0; i < sp.size(); ++i) {
+                for (std::size_t i = 0; i < nugus::index(nugus::ServoID::HEAD_YAW); ++i) {
                     if (sp[i].active) {
                         body->commands.push_back({static_cast<int>(i), sp[i].position, sp[i].gain, sp[i].torque});
                     }

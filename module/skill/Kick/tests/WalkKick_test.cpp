@@ -51,14 +51,21 @@ namespace kestrel::module::skill {
                     static const char* names[] = {"UNKNOWN", "STARTING", "WALKING", "STOPPING", "STOPPED"};
                     events.push_back(std::string("walk ") + names[static_cast<int>(w.state)]);
                 });
-                // the kick's batches are the only ones that command the head (the script lists every servo)
+                // the kick starts when the Kick provider says so; its swing (hip pitch beyond -1.6 rad, further
+                // than any walking step) reaching the platform shows its servos went through
+                on<Trigger<LogMessage>>().then([&events](const LogMessage& m) {
+                    if (m.text.rfind("kicking with", 0) == 0) {
+                        events.push_back("kick servos");
+                    }
+                });
                 on<Trigger<message::platform::ServoTargets>>().then(
                     [this, &events](const message::platform::ServoTargets& t) {
-                        const bool kick =
-                            std::any_of(t.targets.begin(), t.targets.end(), [](const auto& s) { return s.id == 18; });
-                        if (kick != kicking_) {
-                            kicking_ = kick;
-                            events.push_back(kick ? "kick servos" : "walk servos");
+                        const bool swing = std::any_of(t.targets.begin(), t.targets.end(), [](const auto& s) {
+                            return (s.id == 10 || s.id == 11) && s.position < -1.6;
+                        });
+                        if (swing && !swung_) {
+                            swung_ = true;
+                            events.push_back("kick swing");
                         }
                     });
             }
@@ -66,7 +73,7 @@ namespace kestrel::module::skill {
         private:
             bool walking_ = false;
             bool kicked_  = false;
-            bool kicking_ = false;
+            bool swung_   = false;
         };
 
         /// each module's config is read from its own folder
@@ -119,15 +126,18 @@ namespace kestrel::module::skill {
             const std::size_t stopped   = index_of(events, "walk STOPPED", kick_task);
             const std::size_t standing  = index_of(events, "stability STANDING", kick_task);
             const std::size_t kick      = index_of(events, "kick servos");
-            const std::size_t resumed   = index_of(events, "walk servos", kick);
+            const std::size_t swing     = index_of(events, "kick swing", kick);
+            const std::size_t resumed   = index_of(events, "walk STARTING", swing);
             ASSERT_LT(kick_task, events.size()) << all;
             EXPECT_LT(index_of(events, "walk WALKING"), kick_task) << all;
             // the kick waited: the walk finished its step and stopped, reported STANDING, and only then the kick ran
             EXPECT_LT(kick_task, stopping) << all;
             EXPECT_LT(stopping, stopped) << all;
             EXPECT_LT(stopped, standing) << all;
-            EXPECT_LT(standing, kick) << all;
+            EXPECT_LT(stopped, kick) << all;
+            EXPECT_LT(standing, swing) << all;
             ASSERT_LT(kick, events.size()) << all;
+            EXPECT_LT(swing, events.size()) << all;
             // after the kick (Done) the walk task takes the legs back
             EXPECT_LT(resumed, events.size()) << all;
             EXPECT_GT(world.Hft(0).linear()(2, 2), 0.9) << "the robot fell\n" << all;

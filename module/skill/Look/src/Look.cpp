@@ -24,8 +24,13 @@ namespace kestrel::module::skill {
 
     Look::Look(Environment environment) : BehaviourReactor(std::move(environment)), state_(std::make_shared<State>()) {
         auto state = state_;
-        on<Provide<LookTask>, Needs<HeadServos>>().then("look", [this, state](const LookTask& task) {
+        on<Provide<LookTask>, Needs<HeadServos>>().then("look", [this, state](const LookTask& task, RunReason reason) {
             State& s = *state;
+            // the head group's Done changes nothing: the head holds where it looks
+            if (reason == RunReason::SUBTASK_DONE) {
+                emit<Task>(std::make_unique<Continue>());
+                return;
+            }
             // the camera axis through the target, both joints clamped to their limits by the solver
             const kinematics::HeadIkResult r =
                 task.is_point ? s.head.look_at(task.target, s.q) : s.head.look_along(task.target.normalized(), s.q);

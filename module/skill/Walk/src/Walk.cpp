@@ -70,10 +70,14 @@ namespace kestrel::module::skill {
             state->limiter.set_acceleration(c.walk.acceleration);
         });
 
-        // one control tick: engine, IK, the body servos task, state messages on change
-        auto tick = [this, state](const Eigen::Vector3d& target) {
+        // one control tick: engine, IK, the body servos task, state messages on change. Only the 100 Hz timer
+        // advances the engine; any other run (a new or pushed task) sends the current pose, so the walk's speed does
+        // not depend on how often its parent re-emits the task
+        auto tick = [this, state](const Eigen::Vector3d& target, bool advance) {
             State& s = *state;
-            s.engine.update(DT, s.limiter.update(DT, target));
+            if (advance) {
+                s.engine.update(DT, s.limiter.update(DT, target));
+            }
             s.legs.solve(s.engine.foot_pose(walk::Side::LEFT), s.engine.foot_pose(walk::Side::RIGHT), s.q);
             using nugus::ServoID;
             s.q[nugus::index(ServoID::R_SHOULDER_PITCH)] = s.config.shoulder_pitch;
@@ -102,10 +106,22 @@ namespace kestrel::module::skill {
             }
         };
 
+        // the servo group's Done (every tick: its goals are immediate) changes nothing for a walk
+        auto ignored = [this](RunReason reason) {
+            if (reason == RunReason::SUBTASK_DONE) {
+                emit<Task>(std::make_unique<Continue>());
+                return true;
+            }
+            return false;
+        };
+
         // preferred: walk with the task's velocity (DYNAMIC while the engine moves)
         on<Provide<WalkTask>, Needs<BodyServos>, Every<100, Per<std::chrono::seconds>>>().then(
-            "walk", [state, tick, report](const WalkTask& task) {
-                tick(task.velocity_target);
+            "walk", [state, tick, report, ignored](const WalkTask& task, RunReason reason) {
+                if (ignored(reason)) {
+                    return;
+                }
+                tick(task.velocity_target, reason == RunReason::OTHER_TRIGGER);
                 report(state->engine.state() == walk::WalkState::STOPPED ? Stability::STANDING : Stability::DYNAMIC);
             });
 
@@ -114,8 +130,11 @@ namespace kestrel::module::skill {
            Needs<BodyServos>,
            Causing<Stability, Stability::STANDING>,
            Every<100, Per<std::chrono::seconds>>>()
-            .then("stop", [state, tick, report](const WalkTask&) {
-                tick(Eigen::Vector3d::Zero());
+            .then("stop", [state, tick, report, ignored](const WalkTask&, RunReason reason) {
+                if (ignored(reason)) {
+                    return;
+                }
+                tick(Eigen::Vector3d::Zero(), reason == RunReason::OTHER_TRIGGER);
                 if (state->engine.state() == walk::WalkState::STOPPED) {
                     report(Stability::STANDING);
                 }
