@@ -14,11 +14,11 @@ frames:
       - { servo: L_HIP_ROLL, position: 0.5121, gain: 1.0 }
       - { servo: R_HIP_ROLL, position: 0.0462, gain: 1.0 }
       - { servo: L_HIP_PITCH, position: -1.1268, gain: 1.0 }
-      - { servo: R_HIP_PITCH, position: -1.2676, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.1076, gain: 1.0 }
       - { servo: L_KNEE, position: 1.3649, gain: 1.0 }
       - { servo: R_KNEE, position: 1.7642, gain: 1.0 }
       - { servo: L_ANKLE_PITCH, position: -0.5814, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: -0.7947, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -0.9547, gain: 1.0 }
       - { servo: L_ANKLE_ROLL, position: -0.5382, gain: 1.0 }
       - { servo: R_ANKLE_ROLL, position: -0.0484, gain: 1.0 }
       - { servo: HEAD_YAW, position: -0.0000, gain: 1.0 }
@@ -30,11 +30,11 @@ frames:
       - { servo: L_HIP_ROLL, position: 0.6234, gain: 1.0 }
       - { servo: R_HIP_ROLL, position: 0.0462, gain: 1.0 }
       - { servo: L_HIP_PITCH, position: -0.3267, gain: 1.0 }
-      - { servo: R_HIP_PITCH, position: -1.2676, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.1076, gain: 1.0 }
       - { servo: L_KNEE, position: 1.3971, gain: 1.0 }
       - { servo: R_KNEE, position: 1.7642, gain: 1.0 }
       - { servo: L_ANKLE_PITCH, position: -1.1136, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: -0.7947, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -0.9547, gain: 1.0 }
       - { servo: L_ANKLE_ROLL, position: -0.6569, gain: 1.0 }
       - { servo: R_ANKLE_ROLL, position: -0.0484, gain: 1.0 }
   - duration: 0.05
@@ -44,11 +44,11 @@ frames:
       - { servo: L_HIP_ROLL, position: 0.6427, gain: 1.0 }
       - { servo: R_HIP_ROLL, position: 0.0462, gain: 1.0 }
       - { servo: L_HIP_PITCH, position: -2.1538, gain: 1.0 }
-      - { servo: R_HIP_PITCH, position: -1.2676, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.1076, gain: 1.0 }
       - { servo: L_KNEE, position: 2.1643, gain: 1.0 }
       - { servo: R_KNEE, position: 1.7642, gain: 1.0 }
       - { servo: L_ANKLE_PITCH, position: -0.5794, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: -0.7947, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -0.9547, gain: 1.0 }
       - { servo: L_ANKLE_ROLL, position: -0.6776, gain: 1.0 }
       - { servo: R_ANKLE_ROLL, position: -0.0484, gain: 1.0 }
   - duration: 0.8
@@ -58,11 +58,11 @@ frames:
       - { servo: L_HIP_ROLL, position: 0.5710, gain: 1.0 }
       - { servo: R_HIP_ROLL, position: 0.0462, gain: 1.0 }
       - { servo: L_HIP_PITCH, position: -1.2733, gain: 1.0 }
-      - { servo: R_HIP_PITCH, position: -1.2676, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.1076, gain: 1.0 }
       - { servo: L_KNEE, position: 1.6486, gain: 1.0 }
       - { servo: R_KNEE, position: 1.7642, gain: 1.0 }
       - { servo: L_ANKLE_PITCH, position: -0.7314, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: -0.7947, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -0.9547, gain: 1.0 }
       - { servo: L_ANKLE_ROLL, position: -0.6009, gain: 1.0 }
       - { servo: R_ANKLE_ROLL, position: -0.0484, gain: 1.0 }
   - duration: 0.6
@@ -72,11 +72,11 @@ frames:
       - { servo: L_HIP_ROLL, position: 0.5121, gain: 1.0 }
       - { servo: R_HIP_ROLL, position: 0.0462, gain: 1.0 }
       - { servo: L_HIP_PITCH, position: -1.1268, gain: 1.0 }
-      - { servo: R_HIP_PITCH, position: -1.2676, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.1076, gain: 1.0 }
       - { servo: L_KNEE, position: 1.3649, gain: 1.0 }
       - { servo: R_KNEE, position: 1.7642, gain: 1.0 }
       - { servo: L_ANKLE_PITCH, position: -0.5814, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: -0.7947, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -0.9547, gain: 1.0 }
       - { servo: L_ANKLE_ROLL, position: -0.5382, gain: 1.0 }
       - { servo: R_ANKLE_ROLL, position: -0.0484, gain: 1.0 }
   - duration: 1.0
