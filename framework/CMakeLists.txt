@@ -6,6 +6,7 @@ kestrel_add_library(framework
 
 kestrel_add_test(framework_Clock SOURCES tests/Clock_test.cpp DEPS kestrel::framework)
 kestrel_add_test(framework_PowerPlant SOURCES tests/PowerPlant_test.cpp DEPS kestrel::framework)
+kestrel_add_test(framework_Reaction SOURCES tests/Reaction_test.cpp DEPS kestrel::framework)
 kestrel_add_test(framework_Reactor SOURCES tests/Reactor_test.cpp DEPS kestrel::framework)
 kestrel_add_test(framework_ConsoleLogHandler SOURCES tests/ConsoleLogHandler_test.cpp DEPS kestrel::framework)
 

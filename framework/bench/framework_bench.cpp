@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -73,6 +74,17 @@ namespace {
         std::int64_t sum = 0;
     };
 
+    /// what a threaded benchmark's worker does when it runs out of work (range(0): spin budget in microseconds)
+    std::string spin_label(std::int64_t spin_us) {
+        const PowerPlant::Options defaults;
+        std::string label =
+            spin_us > 0 ? "worker spins " + std::to_string(spin_us) + " us before sleeping" : "worker sleeps at once";
+        if (spin_us == defaults.spin.count()) {
+            label += " (default)";
+        }
+        return label;
+    }
+
     /// inline emit -> callback on the same thread; per-emit latency percentiles
     void BM_InlineEmitToCallback(benchmark::State& state) {
         PowerPlant::Options options = PowerPlant::stepped();
@@ -123,9 +135,9 @@ namespace {
         plant.shutdown();
         runner.join();
         percentiles(state, samples);
-        state.SetLabel(state.range(0) > 0 ? "worker spins 50 us before sleeping" : "worker sleeps at once");
+        state.SetLabel(spin_label(state.range(0)));
     }
-    BENCHMARK(BM_QueuedEmitToCallback)->Arg(50)->Arg(0)->UseRealTime();
+    BENCHMARK(BM_QueuedEmitToCallback)->Arg(20)->Arg(0)->UseRealTime();
 
     /// messages per second end to end: one producer thread, one worker that spins range(0) us before sleeping
     void BM_Throughput(benchmark::State& state) {
@@ -152,9 +164,9 @@ namespace {
         plant.shutdown();
         runner.join();
         state.SetItemsProcessed(static_cast<std::int64_t>(expected));
-        state.SetLabel(state.range(0) > 0 ? "worker spins 50 us before sleeping" : "worker sleeps at once");
+        state.SetLabel(spin_label(state.range(0)));
     }
-    BENCHMARK(BM_Throughput)->Arg(50)->Arg(0)->UseRealTime()->Unit(benchmark::kMillisecond);
+    BENCHMARK(BM_Throughput)->Arg(20)->Arg(0)->UseRealTime()->Unit(benchmark::kMillisecond);
 
     /// hand-off of an image of range(0) bytes, inline emit -> callback: time must not depend on size (the image is
     /// shared, never copied). Manual timing of the emit alone: images are made and freed outside it.

@@ -5,9 +5,9 @@
 #include <array>
 #include <condition_variable>
 #include <cstdlib>
-#include <deque>
 #include <exception>
 #include <map>
+#include <optional>
 #include <shared_mutex>
 #include <unordered_map>
 
@@ -88,6 +88,55 @@ namespace kestrel {
             lock.lock();
         }
 
+        /// FIFO of tasks kept by value in one growing ring (no allocation per task once warm); tasks whose groups
+        /// are full wait in place, so one may be taken from the middle
+        class TaskQueue {
+        public:
+            [[nodiscard]] bool empty() const { return size_ == 0; }
+            [[nodiscard]] std::size_t size() const { return size_; }
+            Task& at(std::size_t i) { return slots_[(head_ + i) & (slots_.size() - 1)]; }
+
+            void push_back(Task&& task) {
+                if (size_ == slots_.size()) {
+                    grow();
+                }
+                at(size_) = std::move(task);
+                ++size_;
+            }
+            /// remove element i, keeping the order of the rest
+            Task take(std::size_t i) {
+                Task out = std::move(at(i));
+                if (i == 0) {
+                    head_ = (head_ + 1) & (slots_.size() - 1);
+                } else {
+                    for (std::size_t j = i; j + 1 < size_; ++j) {
+                        at(j) = std::move(at(j + 1));
+                    }
+                }
+                --size_;
+                return out;
+            }
+            void clear() {
+                while (size_ > 0) {
+                    take(0);
+                }
+            }
+
+        private:
+            void grow() {
+                std::vector<Task> bigger(std::max<std::size_t>(16, slots_.size() * 2));
+                for (std::size_t i = 0; i < size_; ++i) {
+                    bigger[i] = std::move(at(i));
+                }
+                slots_.swap(bigger);
+                head_ = 0;
+            }
+
+            std::vector<Task> slots_;  ///< capacity is a power of two
+            std::size_t head_ = 0;
+            std::size_t size_ = 0;
+        };
+
         thread_local Task* current_task    = nullptr;
         thread_local int exception_logging = 0;
     }  // namespace
@@ -96,10 +145,11 @@ namespace kestrel {
         return current_task;
     }
 
-    Task::~Task() {
+    void Task::release() noexcept {
         if (counted_ && reaction) {
             reaction->active_.fetch_sub(1, std::memory_order_acq_rel);
         }
+        counted_ = false;
     }
 
     struct PowerPlant::Impl {
@@ -146,8 +196,8 @@ namespace kestrel {
         std::condition_variable work_cv;
         std::condition_variable main_cv;
         std::condition_variable timer_cv;
-        std::array<std::deque<std::unique_ptr<Task>>, BANDS> pool;
-        std::array<std::deque<std::unique_ptr<Task>>, BANDS> main;
+        std::array<TaskQueue, BANDS> pool;
+        std::array<TaskQueue, BANDS> main;
         std::size_t queued = 0;
         std::atomic<long> pool_queued{0};  ///< readable without the lock, for spinning workers (may lag the queue)
         std::unordered_map<TypeKey, int> groups_held;
@@ -221,29 +271,29 @@ namespace kestrel {
             return true;
         }
 
-        std::unique_ptr<Task> make_task(const std::shared_ptr<Reaction>& r, const Emission* emission) {
-            auto task = std::make_unique<Task>();
+        std::optional<Task> make_task(const std::shared_ptr<Reaction>& r, const Emission* emission) {
+            std::optional<Task> task(std::in_place);
             if (!prepare(*task, r, emission)) {
-                return nullptr;
+                return std::nullopt;
             }
             return task;
         }
 
         /// queue a task; refused (false) once shutdown began, except Shutdown's own tasks
-        bool enqueue(std::unique_ptr<Task> task) {
-            std::unique_ptr<Task> refused;
+        bool enqueue(Task&& task) {
+            Task refused;  // destroyed (with its data) after the lock is free
             bool to_pool     = false;
             bool wake_main   = false;
             bool wake_worker = false;
             {
                 std::unique_lock lock(mutex, std::defer_lock);
                 acquire(lock);
-                if ((state == State::STOPPING || state == State::STOPPED) && !task->shutdown_) {
+                if ((state == State::STOPPING || state == State::STOPPED) && !task.shutdown_) {
                     refused = std::move(task);
                 } else {
-                    const bool on_main = task->reaction->main_thread_ && plant.options_.mode == Mode::THREADED;
+                    const bool on_main = task.reaction->main_thread_ && plant.options_.mode == Mode::THREADED;
                     auto& queues       = on_main ? main : pool;
-                    queues.at(band_of(task->priority)).push_back(std::move(task));
+                    queues.at(band_of(task.priority)).push_back(std::move(task));
                     ++queued;
                     to_pool     = !on_main;
                     wake_main   = on_main;
@@ -259,7 +309,7 @@ namespace kestrel {
             } else if (wake_worker) {
                 work_cv.notify_one();
             }
-            return refused == nullptr;
+            return refused.reaction == nullptr;
         }
 
         // ---- running ----------------------------------------------------------------------------------------
@@ -319,15 +369,14 @@ namespace kestrel {
         }
 
         /// highest band first, FIFO within a band, skipping tasks whose groups are full (they wait in place)
-        std::unique_ptr<Task> pop(std::array<std::deque<std::unique_ptr<Task>>, BANDS>& queues, bool use_groups) {
+        std::optional<Task> pop(std::array<TaskQueue, BANDS>& queues, bool use_groups) {
             const bool from_pool = &queues == &pool;
             for (auto& queue : queues) {
-                for (auto it = queue.begin(); it != queue.end(); ++it) {
-                    if (use_groups && !groups_free(**it)) {
+                for (std::size_t i = 0; i < queue.size(); ++i) {
+                    if (use_groups && !groups_free(queue.at(i))) {
                         continue;
                     }
-                    std::unique_ptr<Task> task = std::move(*it);
-                    queue.erase(it);
+                    std::optional<Task> task(queue.take(i));
                     --queued;
                     if (from_pool) {
                         pool_queued.fetch_sub(1, std::memory_order_release);
@@ -342,7 +391,7 @@ namespace kestrel {
                     return task;
                 }
             }
-            return nullptr;
+            return std::nullopt;
         }
 
         /// after a task ran (lock held): release its groups; true when the plant just became idle
@@ -376,7 +425,7 @@ namespace kestrel {
                 for (const auto& r : *list) {
                     if (auto task = make_task(r, nullptr)) {
                         task->idle_ = true;
-                        enqueue(std::move(task));
+                        enqueue(std::move(*task));
                     }
                 }
             }
@@ -428,6 +477,8 @@ namespace kestrel {
             }
             const long blocked = pool_queued.load(std::memory_order_relaxed);  // group-blocked tasks are not new work
             lock.unlock();
+            // spin on the CPU, not with yield(): on a loaded machine a yielding worker loses its core for a whole
+            // time slice (milliseconds), where a futex wake-up would have brought it back in microseconds
             const auto end = std::chrono::steady_clock::now() + budget;
             bool found     = false;
             while (!found && std::chrono::steady_clock::now() < end) {
@@ -442,13 +493,13 @@ namespace kestrel {
 
         /// runs a popped task outside the lock, books it finished, and fires Idle reactions if that made the plant
         /// idle; `lock` is held on entry and on return
-        void run_popped(std::unique_lock<std::mutex>& lock, std::unique_ptr<Task> task) {
+        void run_popped(std::unique_lock<std::mutex>& lock, Task task) {
             lock.unlock();
-            run_task(*task);
+            run_task(task);
             lock.lock();
-            const bool idle = finish(*task->reaction);
+            const bool idle = finish(*task.reaction);
             lock.unlock();
-            task.reset();
+            task = Task{};
             if (idle) {
                 fire_idle();
             }
@@ -459,7 +510,7 @@ namespace kestrel {
             std::unique_lock lock(mutex);
             while (true) {
                 if (auto task = pop(main, true)) {
-                    run_popped(lock, std::move(task));
+                    run_popped(lock, std::move(*task));
                     continue;
                 }
                 if (state == State::STOPPING && queued == 0 && running == 0) {
@@ -478,7 +529,7 @@ namespace kestrel {
             draining = true;
             while (true) {
                 if (auto task = pop(pool, false)) {
-                    run_popped(lock, std::move(task));
+                    run_popped(lock, std::move(*task));
                     continue;
                 }
                 const bool idle = idle_due();
@@ -536,7 +587,7 @@ namespace kestrel {
                 }
             } else if (auto r = timer.reaction.lock()) {
                 if (auto task = make_task(r, nullptr)) {
-                    enqueue(std::move(task));
+                    enqueue(std::move(*task));
                 }
             }
         }
@@ -726,7 +777,7 @@ namespace kestrel {
         }
 
         // Shutdown tasks are made before the state flips so none can be refused or missed by a worker leaving
-        std::vector<std::unique_ptr<Task>> shutdown_tasks;
+        std::vector<Task> shutdown_tasks;
         bool first = false;
         {
             const std::lock_guard lock(s.mutex);
@@ -737,12 +788,12 @@ namespace kestrel {
                 for (const auto& r : *list) {
                     if (auto task = s.make_task(r, nullptr)) {
                         task->shutdown_ = true;
-                        shutdown_tasks.push_back(std::move(task));
+                        shutdown_tasks.push_back(std::move(*task));
                     }
                 }
             }
         }
-        std::vector<std::unique_ptr<Task>> dropped;
+        std::vector<Task> dropped;
         {
             const std::lock_guard lock(s.mutex);
             if (s.state == Impl::State::RUNNING) {
@@ -753,14 +804,13 @@ namespace kestrel {
             if (force) {
                 for (auto* queues : {&s.pool, &s.main}) {
                     for (auto& q : *queues) {
-                        for (auto& t : q) {
-                            dropped.push_back(std::move(t));
-                        }
                         s.queued -= q.size();
                         if (queues == &s.pool) {
                             s.pool_queued.fetch_sub(static_cast<long>(q.size()), std::memory_order_release);
                         }
-                        q.clear();
+                        while (!q.empty()) {
+                            dropped.push_back(q.take(0));
+                        }
                     }
                 }
             }
@@ -908,7 +958,7 @@ namespace kestrel {
             } else {
                 for (const auto& r : *list) {
                     if (auto task = s.make_task(r, &emission)) {
-                        s.enqueue(std::move(task));
+                        s.enqueue(std::move(*task));
                     }
                 }
             }
@@ -970,7 +1020,7 @@ namespace kestrel {
             return true;
         }
         auto task = impl_->make_task(r, &emission);
-        return task != nullptr && impl_->enqueue(std::move(task));
+        return task && impl_->enqueue(std::move(*task));
     }
 
     void PowerPlant::add_extension(TypeKey key, std::shared_ptr<void> object, std::function<void()> stop) {

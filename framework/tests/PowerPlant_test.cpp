@@ -386,6 +386,28 @@ TEST(PowerPlant, SteppedModeOrdersByPriorityThenFifo) {
     EXPECT_EQ(r.snapshot(), (std::vector<std::string>{"high", "normal", "low", "low1"}));
 }
 
+TEST(PowerPlant, ThousandsOfQueuedTasksKeepPriorityAndFifoOrder) {
+    // far more queued tasks than the queues first hold: growing them must keep every band's order
+    PowerPlant plant(PowerPlant::stepped());
+    auto& r = plant.install<Priorities>();
+    plant.start();
+    std::vector<std::string> expected_low;
+    int highs = 0;
+    for (int i = 0; i < 3000; ++i) {
+        if (i % 7 == 3) {
+            plant.emit(std::make_unique<High>());
+            ++highs;
+        } else {
+            plant.emit(std::make_unique<A>(A{i}));
+            expected_low.push_back("low" + std::to_string(i));
+        }
+    }
+    plant.run_until_idle();
+    std::vector<std::string> expected(static_cast<std::size_t>(highs), "high");
+    expected.insert(expected.end(), expected_low.begin(), expected_low.end());
+    EXPECT_EQ(r.snapshot(), expected);
+}
+
 // ---- M5: Single/Buffer drop, Sync/Group queue --------------------------------------------------------------------
 
 namespace {

@@ -57,10 +57,11 @@ namespace kestrel {
         bool statistics = true;
         /// Display level of newly installed reactors.
         LogLevel log_level = INFO;
-        /// How long an idle worker spins for new work before it sleeps (THREADED). On dedicated cores (the robot)
-        /// spinning turns a queued emit's wake-up from a futex round trip (microseconds) into well under one; on an
-        /// oversubscribed machine a spinning worker can hold the core its emitter needs, so the default is 0.
-        std::chrono::microseconds spin{0};
+        /// How long an idle worker spins for new work before it sleeps (THREADED). Waking a sleeping worker is a
+        /// futex round trip (about 10 us on a virtual machine); a task that arrives within the spin starts in well
+        /// under a microsecond. The cost is at most this much CPU each time a worker runs out of work: 1,000 idle
+        /// moments a second cost 2 % of a core at 20 us. 0: sleep at once.
+        std::chrono::microseconds spin{20};
     };
 
     class Reactor;

@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <new>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -87,13 +88,108 @@ namespace kestrel {
         const Emission* emission;  ///< null when a timer or lifecycle event made the task
     };
 
-    /// One scheduled run of a reaction, its data already bound (at creation, on the emitting thread).
+    /// What a task runs: a move-only `void(Task&)` callable kept inside the task, so making a task does not
+    /// allocate when the callable (the reaction's bound data and callback) fits INLINE_BYTES; larger ones go to
+    /// the heap. std::function's inline buffer holds only 16 bytes, less than one datum and a callback pointer.
+    class TaskBody {
+    public:
+        static constexpr std::size_t INLINE_BYTES = 64;
+
+        TaskBody() = default;
+        template <typename F>
+        requires(!std::is_same_v<std::decay_t<F>, TaskBody> && std::is_invocable_v<std::decay_t<F>&, Task&>)
+            TaskBody(F&& f) {  // NOLINT(google-explicit-constructor): a callable converts like it does to std::function
+            using Fn = std::decay_t<F>;
+            if constexpr (stored_inline<Fn>) {
+                ::new (static_cast<void*>(buffer_)) Fn(std::forward<F>(f));
+                ops_ = &INLINE_OPS<Fn>;
+            } else {
+                ::new (static_cast<void*>(buffer_)) Fn*(new Fn(std::forward<F>(f)));
+                ops_ = &HEAP_OPS<Fn>;
+            }
+        }
+        TaskBody(TaskBody&& other) noexcept : ops_(other.ops_) {
+            if (ops_ != nullptr) {
+                ops_->relocate(other.buffer_, buffer_);
+                other.ops_ = nullptr;
+            }
+        }
+        TaskBody& operator=(TaskBody&& other) noexcept {
+            if (this != &other) {
+                reset();
+                if (other.ops_ != nullptr) {
+                    other.ops_->relocate(other.buffer_, buffer_);
+                    ops_       = other.ops_;
+                    other.ops_ = nullptr;
+                }
+            }
+            return *this;
+        }
+        TaskBody(const TaskBody&)            = delete;
+        TaskBody& operator=(const TaskBody&) = delete;
+        ~TaskBody() { reset(); }
+
+        /// Destroy the callable (and the data it holds); empty afterwards.
+        void reset() noexcept {
+            if (ops_ != nullptr) {
+                ops_->destroy(buffer_);
+                ops_ = nullptr;
+            }
+        }
+        explicit operator bool() const { return ops_ != nullptr; }
+        /// True when the callable lives inside the body (no heap block).
+        [[nodiscard]] bool is_inline() const { return ops_ != nullptr && ops_->is_inline; }
+        void operator()(Task& task) { ops_->invoke(buffer_, task); }
+
+    private:
+        struct Ops {
+            void (*invoke)(void* self, Task& task);
+            void (*relocate)(void* from, void* to) noexcept;  ///< move-construct at `to`, destroy `from`
+            void (*destroy)(void* self) noexcept;
+            bool is_inline;
+        };
+        template <typename Fn>
+        static constexpr bool stored_inline =
+            sizeof(Fn) <= INLINE_BYTES &&
+            alignof(Fn) <= alignof(std::max_align_t) && std::is_nothrow_move_constructible_v<Fn>;
+        template <typename Fn>
+        static constexpr Ops INLINE_OPS{
+            [](void* self, Task& task) { (*static_cast<Fn*>(self))(task); },
+            [](void* from, void* to) noexcept {
+                ::new (to) Fn(std::move(*static_cast<Fn*>(from)));
+                static_cast<Fn*>(from)->~Fn();
+            },
+            [](void* self) noexcept { static_cast<Fn*>(self)->~Fn(); },
+            true,
+        };
+        template <typename Fn>
+        static constexpr Ops HEAP_OPS{
+            [](void* self, Task& task) { (**static_cast<Fn**>(self))(task); },
+            [](void* from, void* to) noexcept { ::new (to) Fn*(*static_cast<Fn**>(from)); },
+            [](void* self) noexcept { delete *static_cast<Fn**>(self); },
+            false,
+        };
+
+        alignas(std::max_align_t) std::byte buffer_[INLINE_BYTES]{};
+        const Ops* ops_ = nullptr;
+    };
+
+    /// One scheduled run of a reaction, its data already bound (at creation, on the emitting thread). Tasks move
+    /// (the scheduler keeps queued tasks by value); a moved-from task is empty and releases nothing.
     class Task {
     public:
         Task()                       = default;
         Task(const Task&)            = delete;
         Task& operator=(const Task&) = delete;
-        ~Task();
+        Task(Task&& other) noexcept { take(other); }
+        Task& operator=(Task&& other) noexcept {
+            if (this != &other) {
+                release();
+                take(other);
+            }
+            return *this;
+        }
+        ~Task() { release(); }
 
         /// The task running on the calling thread (any plant), or null. The Director uses it to learn which
         /// reaction emitted a task; log() uses it to name the reaction.
@@ -103,11 +199,24 @@ namespace kestrel {
         std::uint64_t cause = 0;  ///< id of the task that was running where this one was created (0: none)
         int priority        = priority::NORMAL;
         std::shared_ptr<Reaction> reaction;
-        Clock::time_point created;        ///< plant clock at creation
-        std::function<void(Task&)> body;  ///< scopes, pre_run, callback, post_run (built by the reaction)
+        Clock::time_point created;  ///< plant clock at creation
+        TaskBody body;              ///< scopes, pre_run, callback, post_run (built by the reaction)
 
     private:
         friend class PowerPlant;
+        /// give back the reaction's Buffer slot if this task holds one
+        void release() noexcept;
+        void take(Task& other) noexcept {
+            id        = other.id;
+            cause     = other.cause;
+            priority  = other.priority;
+            reaction  = std::move(other.reaction);
+            created   = other.created;
+            body      = std::move(other.body);
+            counted_  = std::exchange(other.counted_, false);
+            idle_     = other.idle_;
+            shutdown_ = other.shutdown_;
+        }
         bool counted_  = false;  ///< holds one of the reaction's Buffer slots
         bool idle_     = false;  ///< made by the Idle trigger (does not count as work for idle detection)
         bool shutdown_ = false;  ///< made by the Shutdown trigger (accepted while shutting down)
@@ -185,7 +294,7 @@ namespace kestrel {
         std::vector<TypeKey> triggers_;
         std::vector<std::pair<TypeKey, std::shared_ptr<void>>> states_;
         std::function<bool(const TaskContext&)> precondition_;
-        std::function<std::function<void(Task&)>(const TaskContext&)> generate_;
+        std::function<TaskBody(const TaskContext&)> generate_;
         std::vector<std::function<void(Reaction&)>> unbinders_;
         std::vector<std::function<void(Reaction&, bool)>> enable_hooks_;
         std::mutex unbind_mutex_;

@@ -345,14 +345,16 @@ namespace kestrel {
 
         // get on the emitting thread; the task body holds the data and runs scope, pre_run, callback, post_run
         auto shared_callback = std::make_shared<Callback>(std::forward<F>(callback));
-        r.generate_          = [shared_callback](const TaskContext& ctx) -> std::function<void(Task&)> {
+        r.generate_          = [shared_callback](const TaskContext& ctx) -> TaskBody {
             Data data = std::tuple_cat(detail::get_of<Words>(ctx)...);
             const bool incomplete =
                 std::apply([](const auto&... values) { return (detail::missing(values) || ... || false); }, data);
             if (incomplete) {
                 return {};
             }
-            return [shared_callback, data = std::move(data)](Task& task) {
+            // the reaction (which the task holds) owns this generator and so the callback: a plain pointer is
+            // enough, and it spares two atomic reference-count updates per task
+            return [callback = shared_callback.get(), data = std::move(data)](Task& task) {
                 [[maybe_unused]] auto scopes = std::make_tuple(detail::scope_of<Words>(task)...);
                 (
                     [&] {
@@ -373,7 +375,7 @@ namespace kestrel {
                             ...);
                     }
                 } post_run{task};
-                detail::invoke_prefix(*shared_callback, data, std::make_index_sequence<arity>{});
+                detail::invoke_prefix(*callback, data, std::make_index_sequence<arity>{});
             };
         };
 
