@@ -345,6 +345,36 @@ namespace kestrel {
             current_task = previous;
         }
 
+        /// an inline task of a reaction in a Sync/Group runs now only if it can hold its groups; otherwise it is
+        /// queued and runs when they free up, so an inline emit never breaks a group's concurrency limit
+        void run_inline(Task&& task) {
+            const Reaction& r = *task.reaction;
+            if (r.groups_.empty()) {
+                run_task(task);
+                return;
+            }
+            std::unique_lock lock(mutex, std::defer_lock);
+            acquire(lock);
+            if (!groups_free(task)) {
+                lock.unlock();
+                task.shutdown_ = true;  // inline emits are guaranteed during shutdown: this one is only deferred
+                enqueue(std::move(task));
+                return;
+            }
+            ++running;
+            for (const auto& [key, concurrency] : r.groups_) {
+                ++groups_held[key];
+            }
+            lock.unlock();
+            run_task(task);
+            acquire(lock);
+            const bool idle = finish(r);
+            lock.unlock();
+            if (idle) {
+                fire_idle();
+            }
+        }
+
         void log_exception(const Reaction& r, const char* what) {
             // a throwing log handler must not recurse forever
             if (exception_logging > 0) {
@@ -952,7 +982,7 @@ namespace kestrel {
                 for (const auto& r : *list) {
                     Task task;
                     if (s.prepare(task, r, &emission)) {
-                        s.run_task(task);
+                        s.run_inline(std::move(task));
                     }
                 }
             } else {
@@ -1016,7 +1046,7 @@ namespace kestrel {
             if (!impl_->prepare(task, r, &emission)) {
                 return false;
             }
-            impl_->run_task(task);
+            impl_->run_inline(std::move(task));
             return true;
         }
         auto task = impl_->make_task(r, &emission);

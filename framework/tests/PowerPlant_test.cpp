@@ -479,6 +479,56 @@ TEST(PowerPlant, SyncRunsAllNeverOverlapping) {
     EXPECT_EQ(max_in_flight, 1);
 }
 
+namespace {
+    struct Inline {};
+    class SyncedPair : public Reactor {
+    public:
+        explicit SyncedPair(Environment env) : Reactor(std::move(env)) {
+            on<Trigger<A>, Sync<G1>>().then([this] {
+                enter();
+                busy = true;
+                gate.get_future().wait();
+                leave();
+            });
+            on<Trigger<Inline>, Sync<G1>>().then([this] {
+                enter();
+                inline_thread = std::this_thread::get_id();
+                ++inline_runs;
+                leave();
+            });
+        }
+        void enter() {
+            const int now = ++in_flight;
+            int seen      = max_in_flight.load();
+            while (now > seen && !max_in_flight.compare_exchange_weak(seen, now)) {
+            }
+        }
+        void leave() { --in_flight; }
+        std::promise<void> gate;
+        std::atomic<bool> busy{false};
+        std::atomic<int> in_flight{0}, max_in_flight{0}, inline_runs{0};
+        std::atomic<std::thread::id> inline_thread{};
+    };
+}  // namespace
+
+TEST(PowerPlant, AnInlineEmitWaitsForItsSyncGroupInsteadOfOverlapping) {
+    PowerPlant plant(threaded(2));
+    auto& r = plant.install<SyncedPair>();
+    Running running(plant);
+    plant.emit(std::make_unique<A>());
+    ASSERT_TRUE(eventually([&] { return r.busy.load(); }));
+    plant.emit<Scope::INLINE>(std::make_unique<Inline>());
+    EXPECT_EQ(r.inline_runs.load(), 0) << "the group is held: the inline task must wait, not run now";
+    r.gate.set_value();
+    ASSERT_TRUE(eventually([&] { return r.inline_runs.load() == 1; }));
+    EXPECT_EQ(r.max_in_flight.load(), 1);
+    EXPECT_NE(r.inline_thread.load(), std::this_thread::get_id()) << "it ran later on a worker";
+    // with the group free an inline emit runs at once on the emitting thread
+    plant.emit<Scope::INLINE>(std::make_unique<Inline>());
+    EXPECT_EQ(r.inline_runs.load(), 2);
+    EXPECT_EQ(r.inline_thread.load(), std::this_thread::get_id());
+}
+
 TEST(PowerPlant, WithoutAGuardTasksOverlap) {
     // the control for the test above: two workers do run the reaction concurrently
     const auto [runs, max_in_flight] = ten_while_busy<Priority::NORMAL>(2, nullptr, true);
