@@ -1,8 +1,7 @@
 # SPDX-License-Identifier: MIT
 kestrel_add_library(module_skill_GetUp
     SOURCES src/GetUp.cpp
-    PUBLIC kestrel::director kestrel::framework kestrel::message
-    PRIVATE kestrel::filter)
+    PUBLIC kestrel::director kestrel::framework kestrel::message kestrel::filter)
 target_include_directories(kestrel_module_skill_GetUp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 # get-up on the simulated NUgus through the Director: one seed per lying case; ten seeds from the back (slow)
@@ -11,3 +10,8 @@ set(GETUP_TEST_DEPS kestrel::module_skill_GetUp kestrel::module_actuation_Script
     kestrel::nugus kestrel::sim)
 kestrel_add_test(skill_GetUp SOURCES tests/GetUp_test.cpp DEPS ${GETUP_TEST_DEPS})
 kestrel_add_test(skill_GetUp_slow SOURCES tests/GetUpScenario_slow_test.cpp DEPS ${GETUP_TEST_DEPS} LABELS slow)
+
+# getup_trial: the scenario for one case over a range of seeds with a given scripts folder (for the scripts' searches)
+kestrel_add_tool(getup_trial SOURCES tools/GetUpTrial.cpp DEPS ${GETUP_TEST_DEPS})
+target_include_directories(getup_trial PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+target_compile_definitions(getup_trial PRIVATE KESTREL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

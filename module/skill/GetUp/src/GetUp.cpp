@@ -3,7 +3,8 @@
 
 #include <string>
 
-#include "kestrel/filter/FallDetector.hpp"
+#include <Eigen/Geometry>
+
 #include "kestrel/message/behaviour.hpp"
 #include "kestrel/message/input.hpp"
 #include "kestrel/message/motion.hpp"
@@ -16,18 +17,41 @@ namespace kestrel::module::skill {
 
     /// rolls towards the back before a get-up is given up (the sensor filter asks again while FALLEN)
     constexpr int MAX_ROLLS = 3;
+    /// weight of each new accelerometer reading in the low-pass (100 Hz readings: about 50 ms time constant)
+    constexpr double GRAVITY_ALPHA = 0.2;
+    /// m/s^2, below this the specific force says nothing about which way is down
+    constexpr double MIN_SPECIFIC_FORCE = 0.5 * 9.81;
+
+    filter::Lying lying_from(const Eigen::Vector3d& specific_force_t, const Eigen::Matrix3d& Rwt) {
+        if (specific_force_t.norm() < MIN_SPECIFIC_FORCE) {
+            return filter::classify_lying(Rwt);
+        }
+        // a torso attitude whose world z axis is the measured up direction (the heading does not matter here)
+        const Eigen::Matrix3d Rwt_gravity =
+            Eigen::Quaterniond::FromTwoVectors(specific_force_t.normalized(), Eigen::Vector3d::UnitZ())
+                .toRotationMatrix();
+        return filter::classify_lying(Rwt_gravity);
+    }
 
     struct GetUp::State {
-        Eigen::Matrix3d Rwt = Eigen::Matrix3d::Identity();  ///< torso in world, latest
-        bool rolling        = false;                        ///< the current script is a roll towards the back
-        int rolls           = 0;                            ///< rolls played for this task
+        Eigen::Matrix3d Rwt     = Eigen::Matrix3d::Identity();  ///< torso in world, latest estimate
+        Eigen::Vector3d force_t = Eigen::Vector3d::Zero();      ///< (m/s^2) low-passed specific force in {t}
+        bool has_force          = false;
+        bool rolling            = false;  ///< the current script is a roll towards the back
+        int rolls               = 0;      ///< rolls played for this task
     };
 
     GetUp::GetUp(Environment environment)
         : BehaviourReactor(std::move(environment)), state_(std::make_shared<State>()) {
         auto state = state_;
-        on<Trigger<message::input::Sensors>>().then(
-            "attitude", [state](const message::input::Sensors& s) { state->Rwt = s.Htw.inverse().linear(); });
+        on<Trigger<message::input::Sensors>>().then("attitude", [state](const message::input::Sensors& s) {
+            // the low-pass keeps a roll's last jolt out of the direction of gravity
+            state->Rwt       = s.Htw.inverse().linear();
+            state->force_t   = state->has_force
+                                   ? Eigen::Vector3d(state->force_t + GRAVITY_ALPHA * (s.accelerometer - state->force_t))
+                                   : s.accelerometer;
+            state->has_force = true;
+        });
 
         on<Provide<GetUpTask>, Needs<PlayScript>>().then("get up", [this, state](const GetUpTask&, RunReason reason) {
             State& s = *state;
@@ -46,11 +70,11 @@ namespace kestrel::module::skill {
             }
 
             // the script for the way the torso lies now (after a roll: where the roll ended)
-            const filter::Lying lying = filter::classify_lying(s.Rwt);
+            const filter::Lying lying = s.has_force ? lying_from(s.force_t, s.Rwt) : filter::classify_lying(s.Rwt);
             std::string name;
             switch (lying) {
                 case filter::Lying::FRONT:
-                    name = "RollToBack";
+                    name = "StandUpFront";
                     break;
                 case filter::Lying::BACK:
                     name = "StandUpBack";
@@ -66,8 +90,8 @@ namespace kestrel::module::skill {
                     name = "Relax";
                     break;
             }
-            // only the back script stands up: roll until on the back, but give up after a few tries
-            s.rolling = name == "RollToBack" || name == "RollSideToBack";
+            // a side rolls onto the back first, but a robot that keeps lying on its side gives up after a few tries
+            s.rolling = name == "RollSideToBack";
             if (s.rolling && ++s.rolls > MAX_ROLLS) {
                 log<WARN>("still", filter::to_string(lying), "after", MAX_ROLLS, "rolls: giving up this get-up");
                 emit<Task>(std::make_unique<director::Done>());

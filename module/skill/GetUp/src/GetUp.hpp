@@ -3,19 +3,27 @@
 
 #include <memory>
 
+#include <Eigen/Core>
+
 #include "kestrel/director/Behaviour.hpp"
+#include "kestrel/filter/FallDetector.hpp"
 
 namespace kestrel::module::skill {
 
-    /// GetUp: a Director skill that classifies how the robot lies from the torso axes in the world frame
-    /// (filter::classify_lying of Rwt from Sensors::Htw) and plays the matching script. Only StandUpBack stands up,
-    /// so the robot first rolls onto its back: RollToBack from the front, RollSideToBack from a side, then it
-    /// classifies again (at most 3 rolls, then the task is Done without STANDING). Back -> StandUpBack, upright ->
-    /// Stand, upside down -> Relax (someone holds it). Emits Stability FALLEN when it starts and STANDING when the
-    /// get-up script has played, then Done.
+    /// How the robot lies, from the specific force the accelerometer measures in the torso frame {t} (m/s^2; at
+    /// rest +g along the world's up axis, so its direction is the world z axis in {t}). When it is under half of g
+    /// (thrown, in free fall) the attitude estimate Rwt (torso in world) decides instead.
+    [[nodiscard]] filter::Lying lying_from(const Eigen::Vector3d& specific_force_t, const Eigen::Matrix3d& Rwt);
+
+    /// GetUp: a Director skill that classifies how the robot lies and plays the matching script: front ->
+    /// StandUpFront, back -> StandUpBack, a side -> RollSideToBack and then classify again (at most 3 rolls, then the
+    /// task is Done without STANDING), upright -> Stand, upside down -> Relax (someone holds it). The direction of
+    /// gravity comes from the low-passed accelerometer (lying_from), not from the attitude estimate in Sensors::Htw,
+    /// which is unreliable lying on the front or back (torso pitch near +-90 deg). Emits Stability FALLEN when it
+    /// starts and STANDING when the get-up script has played, then Done.
     ///
     /// Consumes: message::motion::GetUp (Provide), Needs message::motion::PlayScript;
-    ///           message::input::Sensors (Htw)
+    ///           message::input::Sensors (accelerometer, Htw)
     /// Emits:    message::motion::PlayScript (task), message::behaviour::Stability, Done
     /// Config:   none (script names are the robot/nugus/scripts files)
     class GetUp : public director::BehaviourReactor {

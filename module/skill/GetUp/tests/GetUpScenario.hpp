@@ -48,22 +48,25 @@ namespace kestrel::module::skill::test {
         return "?";
     }
 
-    /// s, length of a robot/nugus script.
-    inline double script_length(const std::string& script) {
+    /// The shipped scripts.
+    inline std::filesystem::path default_scripts() {
+        return std::filesystem::path(KESTREL_SOURCE_DIR) / "robot/nugus/scripts";
+    }
+
+    /// s, length of a script in `scripts` (the shipped ones by default).
+    inline double script_length(const std::string& script, const std::filesystem::path& scripts = default_scripts()) {
         std::array<std::string_view, nugus::SERVO_COUNT> names{};
         for (std::size_t i = 0; i < names.size(); ++i) {
             names[i] = nugus::SERVO_TABLE[i].name;
         }
-        return script::load_script(
-                   std::filesystem::path(KESTREL_SOURCE_DIR) / "robot/nugus/scripts" / (script + ".yaml"), names)
-            .duration();
+        return script::load_script(scripts / (script + ".yaml"), names).duration();
     }
 
     /// The scripts GetUp should play for each case, in order.
     inline std::vector<std::string> scripts_for(Lying l) {
         switch (l) {
             case Lying::FRONT:
-                return {"RollToBack", "StandUpBack"};
+                return {"StandUpFront"};
             case Lying::BACK:
                 return {"StandUpBack"};
             default:
@@ -128,8 +131,9 @@ namespace kestrel::module::skill::test {
         std::vector<std::string> trace;      ///< every 0.25 s: torso height and the world z of its x, y, z axes
     };
 
-    /// Lays the NUgus down (seeded heading, tilt and joint pose), runs GetUp and measures the ground truth.
-    inline Outcome get_up(Lying lying, std::uint64_t seed) {
+    /// Lays the NUgus down (seeded heading, tilt and joint pose), runs GetUp with the scripts in `scripts` (the
+    /// shipped ones by default) and measures the ground truth.
+    inline Outcome get_up(Lying lying, std::uint64_t seed, const std::filesystem::path& scripts = default_scripts()) {
         std::mt19937_64 rng(seed);
         std::uniform_real_distribution<double> u(-1.0, 1.0);
 
@@ -178,7 +182,7 @@ namespace kestrel::module::skill::test {
         plant.install<platform::Simulator>(world, 0, nullptr);
         plant.install<input::SensorFilter>();
         plant.install<actuation::Servos>();
-        plant.install<actuation::Script>();
+        plant.install<actuation::Script>(scripts);
         plant.install<GetUp>();
         plant.install<Faller>(out.stability, out.events);
         plant.start();
@@ -188,7 +192,7 @@ namespace kestrel::module::skill::test {
         lockstep.add(plant);
 
         for (const std::string& s : scripts_for(lying)) {
-            out.deadline += script_length(s);
+            out.deadline += script_length(s, scripts);
         }
         out.deadline += 1.0;
         lockstep.run_for(std::chrono::duration<double>(Faller::START).count());
@@ -200,6 +204,32 @@ namespace kestrel::module::skill::test {
             std::ostringstream line;
             line << "t " << t << ": torso " << H.translation().z() << " m, axes up x " << H.linear()(2, 0) << " y "
                  << H.linear()(2, 1) << " z " << H.linear()(2, 2);
+            // where the soles are relative to the torso (along the ground, in the torso's heading) and how flat
+            const auto soles              = world.Hfs(0);
+            const Eigen::Vector2d forward = Eigen::Vector2d(H.linear()(0, 2), H.linear()(1, 2)).normalized();
+            for (const auto& Hfs : soles) {
+                const Eigen::Vector3d d = Hfs.translation() - H.translation();
+                line << "; sole " << forward.dot(d.head<2>()) << " ahead " << Hfs.translation().z() << " up, flat "
+                     << Hfs.linear()(2, 2);
+            }
+            // the right arm's and leg's pitch joints as they are (not as commanded)
+            const std::vector<double> joints = world.joint_positions(0);
+            line << "; right sp el hp kn ap";
+            for (const auto id : {nugus::ServoID::R_SHOULDER_PITCH,
+                                  nugus::ServoID::R_ELBOW,
+                                  nugus::ServoID::R_HIP_PITCH,
+                                  nugus::ServoID::R_KNEE,
+                                  nugus::ServoID::R_ANKLE_PITCH}) {
+                line << " " << std::round(joints[nugus::index(id)] * 100.0) / 100.0;
+            }
+            line << "; on the floor:";
+            // what carries the robot: the geoms touching the floor with their load
+            for (const sim::Contact& c : world.contacts()) {
+                const std::string& other = c.geom1 == "floor" ? c.geom2 : c.geom1;
+                if ((c.geom1 == "floor" || c.geom2 == "floor") && other != "ball" && c.normal_force > 1.0) {
+                    line << " " << other.substr(other.find('_') + 1) << " " << static_cast<int>(c.normal_force) << "N";
+                }
+            }
             out.trace.push_back(line.str());
         }
         const Eigen::Isometry3d at = world.Hft(0);

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // GetUp through the Director on the simulated NUgus (Simulator, SensorFilter, Servos, Script, GetUp in one stepped
 // plant), laid on its front, back or a side with a seeded heading, tilt and joint pose: GetUp reports FALLEN,
-// rolls onto the back (front: RollToBack, a side: RollSideToBack), plays StandUpBack, reports STANDING once the
-// last script has played (not before) and is Done; the robot must stand within the scripts' length + 1 s.
+// plays StandUpFront from the front and StandUpBack from the back (a side rolls over first), reports STANDING once
+// the last script has played (not before) and is Done; the robot must stand within the scripts' length + 1 s.
 #include <algorithm>
 #include <iostream>
 #include <string>
@@ -38,13 +38,8 @@ namespace kestrel::module::skill {
                     last_script_start = time_of(e);
                 }
             }
-            // the rolls and then StandUpBack; RollToBack may end on a side, then RollSideToBack follows (the
-            // deadline below still counts RollToBack and StandUpBack only)
-            std::vector<std::string> expected = test::scripts_for(GetParam());
-            if (GetParam() == Lying::FRONT && played.size() == 3) {
-                expected.insert(expected.begin() + 1, "RollSideToBack");
-            }
-            EXPECT_EQ(played, expected) << what;
+            // the front and back get-up scripts directly, a side rolls first
+            EXPECT_EQ(played, test::scripts_for(GetParam())) << what;
             // the robot stands within the scripts' length + 1 s and still stands 1 s later
             EXPECT_TRUE(out.stood) << what;
             const auto fallen = std::find_if(out.events.begin(), out.events.end(), [](const std::string& e) {

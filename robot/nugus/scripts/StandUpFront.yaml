@@ -1,0 +1,228 @@
+# SPDX-License-Identifier: MIT
+# StandUpFront for the simulated NUgus (lib/sim), after the NUbots StandUpFront's sequence: arms along the body
+# and the legs straight; hips extend to lift the legs while the bent arms prop the chest up on the forearms;
+# the legs fold under the body in 0.4 s (hips -2.4, knees at the limit, ankles -1.6), which lands the robot in a
+# deep crouch on flat feet with the torso pitched forward about 75 deg; the ankles then rotate it back over the
+# feet (-1.6 -> -1.2), the hips open to StandUpBack's squat (hips -1.8, knees 2.7, ankles -1.2) and it rises
+# through a half squat to the Stand pose. Set by hand in the simulator; skill/GetUp plays it from the front.
+frames:
+  - duration: 0.60
+    targets:
+      - { servo: R_SHOULDER_PITCH, position: 1.5800, gain: 1.0 }
+      - { servo: L_SHOULDER_PITCH, position: 1.5800, gain: 1.0 }
+      - { servo: R_SHOULDER_ROLL, position: -0.1500, gain: 1.0 }
+      - { servo: L_SHOULDER_ROLL, position: 0.1500, gain: 1.0 }
+      - { servo: R_ELBOW, position: 0.0000, gain: 1.0 }
+      - { servo: L_ELBOW, position: 0.0000, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.0500, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: 0.0500, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: 0.0000, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: 0.0000, gain: 1.0 }
+      - { servo: R_KNEE, position: 0.2700, gain: 1.0 }
+      - { servo: L_KNEE, position: 0.2700, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: 0.0000, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: 0.0000, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.0500, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: -0.0500, gain: 1.0 }
+      - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
+  - duration: 0.60
+    targets:
+      - { servo: R_SHOULDER_PITCH, position: 2.8000, gain: 1.0 }
+      - { servo: L_SHOULDER_PITCH, position: 2.8000, gain: 1.0 }
+      - { servo: R_SHOULDER_ROLL, position: -0.1500, gain: 1.0 }
+      - { servo: L_SHOULDER_ROLL, position: 0.1500, gain: 1.0 }
+      - { servo: R_ELBOW, position: -2.5000, gain: 1.0 }
+      - { servo: L_ELBOW, position: -2.5000, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.0500, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: 0.0500, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: 0.8000, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: 0.8000, gain: 1.0 }
+      - { servo: R_KNEE, position: 1.0300, gain: 1.0 }
+      - { servo: L_KNEE, position: 1.0300, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: 0.0000, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: 0.0000, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.0500, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: -0.0500, gain: 1.0 }
+      - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
+  - duration: 0.60
+    targets:
+      - { servo: R_SHOULDER_PITCH, position: 1.4000, gain: 1.0 }
+      - { servo: L_SHOULDER_PITCH, position: 1.4000, gain: 1.0 }
+      - { servo: R_SHOULDER_ROLL, position: -0.1500, gain: 1.0 }
+      - { servo: L_SHOULDER_ROLL, position: 0.1500, gain: 1.0 }
+      - { servo: R_ELBOW, position: -0.9000, gain: 1.0 }
+      - { servo: L_ELBOW, position: -0.9000, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.0500, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: 0.0500, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: 1.1000, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: 1.1000, gain: 1.0 }
+      - { servo: R_KNEE, position: 1.0300, gain: 1.0 }
+      - { servo: L_KNEE, position: 1.0300, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: 0.0000, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: 0.0000, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.0500, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: -0.0500, gain: 1.0 }
+      - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
+  - duration: 0.60
+    targets:
+      - { servo: R_SHOULDER_PITCH, position: 1.8000, gain: 1.0 }
+      - { servo: L_SHOULDER_PITCH, position: 1.8000, gain: 1.0 }
+      - { servo: R_SHOULDER_ROLL, position: -0.1500, gain: 1.0 }
+      - { servo: L_SHOULDER_ROLL, position: 0.1500, gain: 1.0 }
+      - { servo: R_ELBOW, position: -0.8000, gain: 1.0 }
+      - { servo: L_ELBOW, position: -0.8000, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.0500, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: 0.0500, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: 1.1600, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: 1.1600, gain: 1.0 }
+      - { servo: R_KNEE, position: 1.0300, gain: 1.0 }
+      - { servo: L_KNEE, position: 1.0300, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: 0.0000, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: 0.0000, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.0500, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: -0.0500, gain: 1.0 }
+      - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
+  - duration: 0.40
+    targets:
+      - { servo: R_SHOULDER_PITCH, position: 1.8000, gain: 1.0 }
+      - { servo: L_SHOULDER_PITCH, position: 1.8000, gain: 1.0 }
+      - { servo: R_SHOULDER_ROLL, position: -0.1500, gain: 1.0 }
+      - { servo: L_SHOULDER_ROLL, position: 0.1500, gain: 1.0 }
+      - { servo: R_ELBOW, position: -0.8000, gain: 1.0 }
+      - { servo: L_ELBOW, position: -0.8000, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.0500, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: 0.0500, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -2.4000, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: -2.4000, gain: 1.0 }
+      - { servo: R_KNEE, position: 2.7000, gain: 1.0 }
+      - { servo: L_KNEE, position: 2.7000, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -1.6000, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -1.6000, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.0500, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: -0.0500, gain: 1.0 }
+      - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
+  - duration: 0.40
+    targets:
+      - { servo: R_SHOULDER_PITCH, position: 1.8000, gain: 1.0 }
+      - { servo: L_SHOULDER_PITCH, position: 1.8000, gain: 1.0 }
+      - { servo: R_SHOULDER_ROLL, position: -0.1500, gain: 1.0 }
+      - { servo: L_SHOULDER_ROLL, position: 0.1500, gain: 1.0 }
+      - { servo: R_ELBOW, position: -0.8000, gain: 1.0 }
+      - { servo: L_ELBOW, position: -0.8000, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.0500, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: 0.0500, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -2.4000, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: -2.4000, gain: 1.0 }
+      - { servo: R_KNEE, position: 2.7000, gain: 1.0 }
+      - { servo: L_KNEE, position: 2.7000, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -1.6000, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -1.6000, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.0500, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: -0.0500, gain: 1.0 }
+      - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
+  - duration: 0.40
+    targets:
+      - { servo: R_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
+      - { servo: L_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
+      - { servo: R_SHOULDER_ROLL, position: -0.1500, gain: 1.0 }
+      - { servo: L_SHOULDER_ROLL, position: 0.1500, gain: 1.0 }
+      - { servo: R_ELBOW, position: -0.7000, gain: 1.0 }
+      - { servo: L_ELBOW, position: -0.7000, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.0500, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: 0.0500, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -2.4000, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: -2.4000, gain: 1.0 }
+      - { servo: R_KNEE, position: 2.7000, gain: 1.0 }
+      - { servo: L_KNEE, position: 2.7000, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -1.2000, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -1.2000, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.0500, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: -0.0500, gain: 1.0 }
+      - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
+  - duration: 0.60
+    targets:
+      - { servo: R_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
+      - { servo: L_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
+      - { servo: R_SHOULDER_ROLL, position: -0.1500, gain: 1.0 }
+      - { servo: L_SHOULDER_ROLL, position: 0.1500, gain: 1.0 }
+      - { servo: R_ELBOW, position: -0.7000, gain: 1.0 }
+      - { servo: L_ELBOW, position: -0.7000, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.0500, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: 0.0500, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.8000, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: -1.8000, gain: 1.0 }
+      - { servo: R_KNEE, position: 2.7000, gain: 1.0 }
+      - { servo: L_KNEE, position: 2.7000, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -1.2000, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -1.2000, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.0500, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: -0.0500, gain: 1.0 }
+      - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
+  - duration: 0.80
+    targets:
+      - { servo: R_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
+      - { servo: L_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
+      - { servo: R_SHOULDER_ROLL, position: -0.2000, gain: 1.0 }
+      - { servo: L_SHOULDER_ROLL, position: 0.2000, gain: 1.0 }
+      - { servo: R_ELBOW, position: -0.7000, gain: 1.0 }
+      - { servo: L_ELBOW, position: -0.7000, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: -0.0690, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: 0.0690, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.2211, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: 0.2211, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.2000, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: -1.2000, gain: 1.0 }
+      - { servo: R_KNEE, position: 1.8000, gain: 1.0 }
+      - { servo: L_KNEE, position: 1.8000, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -0.9000, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -0.9000, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.2315, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: -0.2315, gain: 1.0 }
+      - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
+  - duration: 1.00
+    targets:
+      - { servo: R_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
+      - { servo: L_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
+      - { servo: R_SHOULDER_ROLL, position: -0.2000, gain: 1.0 }
+      - { servo: L_SHOULDER_ROLL, position: 0.2000, gain: 1.0 }
+      - { servo: R_ELBOW, position: -0.7000, gain: 1.0 }
+      - { servo: L_ELBOW, position: -0.7000, gain: 1.0 }
+      - { servo: R_HIP_YAW, position: -0.0690, gain: 1.0 }
+      - { servo: L_HIP_YAW, position: 0.0690, gain: 1.0 }
+      - { servo: R_HIP_ROLL, position: -0.2211, gain: 1.0 }
+      - { servo: L_HIP_ROLL, position: 0.2211, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.0406, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: -1.0406, gain: 1.0 }
+      - { servo: R_KNEE, position: 1.2645, gain: 1.0 }
+      - { servo: L_KNEE, position: 1.2645, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -0.5293, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -0.5293, gain: 1.0 }
+      - { servo: R_ANKLE_ROLL, position: 0.2315, gain: 1.0 }
+      - { servo: L_ANKLE_ROLL, position: -0.2315, gain: 1.0 }
+      - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
+      - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
