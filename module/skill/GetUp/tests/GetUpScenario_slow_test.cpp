@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-// The get-up test: ten seeds (heading, tilt, joint pose and the simulator's seed) from the front, the back
-// and each side; the NUgus must stand within the scripts' length + 1 s, and still stand 1 s later, in at least 9 of
-// 10 for each.
+// The get-up test: twenty seeds (heading, tilt, joint pose and the simulator's seed) from the front, the
+// back and each side; the NUgus must stand within the scripts' length + 1 s, and still stand 1 s later, in at least
+// 18 of 20 for each. The log ends each case with its count.
 #include <iostream>
 #include <string>
 
@@ -14,14 +14,18 @@ namespace kestrel::module::skill {
 
         class GetUpSeeds : public ::testing::TestWithParam<test::Lying> {};
 
-        TEST_P(GetUpSeeds, StandsInNineOfTenSeeds) {
+        constexpr std::uint64_t SEEDS   = 20;  ///< seeds 1..SEEDS for each case
+        constexpr int REQUIRED_TO_STAND = 18;  ///< of SEEDS
+
+        TEST_P(GetUpSeeds, StandsInEighteenOfTwentySeeds) {
             int stood = 0;
-            for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+            for (std::uint64_t seed = 1; seed <= SEEDS; ++seed) {
                 const test::Outcome out = test::get_up(GetParam(), seed);
                 std::cout << test::describe(GetParam(), seed, out) << "\n";
                 stood += out.stood ? 1 : 0;
             }
-            EXPECT_GE(stood, 9);
+            std::cout << test::name(GetParam()) << ": stood in " << stood << " of " << SEEDS << " seeds\n";
+            EXPECT_GE(stood, REQUIRED_TO_STAND) << test::name(GetParam()) << ": stood in " << stood << " of " << SEEDS;
         }
 
         INSTANTIATE_TEST_SUITE_P(

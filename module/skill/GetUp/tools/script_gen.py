@@ -53,6 +53,6 @@ def render(frames, header):
             v = sided.get(f"{key}_{side}", current[key]) if side else current[key]
             q = sign * v
             lo, hi = LIMITS[servo]
-            q = min(max(q, lo), hi)
+            q = min(max(q, lo), hi) + 0.0  # no -0.0
             out.append(f"      - {{ servo: {servo}, position: {q:.4f}, gain: 1.0 }}")
     return "\n".join(out) + "\n"
