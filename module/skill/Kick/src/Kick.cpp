@@ -22,6 +22,8 @@ namespace kestrel::module::skill {
         std::vector<double> joints = std::vector<double>(nugus::SERVO_COUNT, 0.0);  ///< rad, latest encoders
         std::optional<script::Timeline> timeline;
         Clock::time_point start{};
+        Eigen::Vector3d rBTt = Eigen::Vector3d::Zero();  ///< the ball of the kick being (or last) played
+        bool started         = false;
     };
 
     Kick::Kick(Environment environment) : BehaviourReactor(std::move(environment)), state_(std::make_shared<State>()) {
@@ -38,7 +40,21 @@ namespace kestrel::module::skill {
            Every<100, Per<std::chrono::seconds>>>()
             .then("kick", [this, state](const KickTask& task, RunReason reason) {
                 State& s = *state;
-                if (reason == RunReason::NEW_TASK || !s.timeline) {
+                // the servo group's Done changes nothing; after the script only a new task kicks again
+                if (reason == RunReason::SUBTASK_DONE) {
+                    emit<Task>(std::make_unique<Continue>());
+                    return;
+                }
+                // a new ball position is a new kick; the same kick re-emitted by its parent plays on (or stays
+                // Done once played)
+                const bool same = s.started && task.rBTt == s.rBTt;
+                if (!(reason == RunReason::NEW_TASK && !same) && !s.timeline) {
+                    emit<Task>(std::make_unique<director::Done>());
+                    return;
+                }
+                if (reason == RunReason::NEW_TASK && !same) {
+                    s.rBTt    = task.rBTt;
+                    s.started = true;
                     // the foot on the ball's side kicks; the script starts from where the joints are
                     std::array<std::string_view, nugus::SERVO_COUNT> names{};
                     for (std::size_t i = 0; i < names.size(); ++i) {
@@ -59,8 +75,9 @@ namespace kestrel::module::skill {
                 }
                 std::vector<script::Setpoint> sp(nugus::SERVO_COUNT);
                 s.timeline->sample(t, sp);
+                // the body only: the head stays with whoever looks
                 auto body = std::make_unique<BodyServos>();
-                for (std::size_t i = 0; i < sp.size(); ++i) {
+                for (std::size_t i = 0; i < nugus::index(nugus::ServoID::HEAD_YAW); ++i) {
                     if (sp[i].active) {
                         body->commands.push_back({static_cast<int>(i), sp[i].position, sp[i].gain, sp[i].torque});
                     }
