@@ -1,10 +1,13 @@
 # SPDX-License-Identifier: MIT
-# StandUpFront for the simulated NUgus (lib/sim), after the NUbots StandUpFront's sequence: arms along the body
-# and the legs straight; hips extend to lift the legs while the bent arms prop the chest up on the forearms;
-# the legs fold under the body in 0.4 s (hips -2.4, knees at the limit, ankles -1.6), which lands the robot in a
-# deep crouch on flat feet with the torso pitched forward about 75 deg; the ankles then rotate it back over the
-# feet (-1.6 -> -1.2), the hips open to StandUpBack's squat (hips -1.8, knees 2.7, ankles -1.2) and it rises
-# through a half squat to the Stand pose. Set by hand in the simulator; skill/GetUp plays it from the front.
+# StandUpFront for the simulated NUgus (lib/sim), after the NUbots StandUpFront's sequence, the legs doing the
+# lifting: arms along the body and the legs straight; the hips lift the legs (+0.8..+1.16) while the bent arms prop
+# the chest up on the forearms; the legs fold under the body in 0.38 s (hips -2.4, knees at the limit, ankles -1.6),
+# which lands the robot in a deep crouch on flat feet with the torso pitched about 75 deg forward; the ankles turn it
+# back over the feet (-1.6 -> -1.24, arms a little behind), the hips open to StandUpBack's squat (hips -1.8, knees
+# 2.7, ankles -1.2) and it rises through a half squat to the Stand pose. The first four frames and the poses were
+# set by hand in the simulator; the crouch and rise frames' times and angles come from a seeded random search
+# (module/skill/GetUp/tools/frontsearch.py 1 30 1 20, scored by getup_trial on seeds 1-20: 20 of 20, and 40 of 40
+# on seeds 21-60; the hand-set script stood 19 and 37). skill/GetUp plays it when the robot lies on its front.
 frames:
   - duration: 0.60
     targets:
@@ -94,7 +97,7 @@ frames:
       - { servo: L_ANKLE_ROLL, position: -0.0500, gain: 1.0 }
       - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
       - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
-  - duration: 0.40
+  - duration: 0.38
     targets:
       - { servo: R_SHOULDER_PITCH, position: 1.8000, gain: 1.0 }
       - { servo: L_SHOULDER_PITCH, position: 1.8000, gain: 1.0 }
@@ -116,7 +119,7 @@ frames:
       - { servo: L_ANKLE_ROLL, position: -0.0500, gain: 1.0 }
       - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
       - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
-  - duration: 0.40
+  - duration: 0.24
     targets:
       - { servo: R_SHOULDER_PITCH, position: 1.8000, gain: 1.0 }
       - { servo: L_SHOULDER_PITCH, position: 1.8000, gain: 1.0 }
@@ -138,10 +141,10 @@ frames:
       - { servo: L_ANKLE_ROLL, position: -0.0500, gain: 1.0 }
       - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
       - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
-  - duration: 0.40
+  - duration: 0.50
     targets:
-      - { servo: R_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
-      - { servo: L_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
+      - { servo: R_SHOULDER_PITCH, position: 1.9510, gain: 1.0 }
+      - { servo: L_SHOULDER_PITCH, position: 1.9510, gain: 1.0 }
       - { servo: R_SHOULDER_ROLL, position: -0.1500, gain: 1.0 }
       - { servo: L_SHOULDER_ROLL, position: 0.1500, gain: 1.0 }
       - { servo: R_ELBOW, position: -0.7000, gain: 1.0 }
@@ -154,13 +157,13 @@ frames:
       - { servo: L_HIP_PITCH, position: -2.4000, gain: 1.0 }
       - { servo: R_KNEE, position: 2.7000, gain: 1.0 }
       - { servo: L_KNEE, position: 2.7000, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: -1.2000, gain: 1.0 }
-      - { servo: L_ANKLE_PITCH, position: -1.2000, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -1.2410, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -1.2410, gain: 1.0 }
       - { servo: R_ANKLE_ROLL, position: 0.0500, gain: 1.0 }
       - { servo: L_ANKLE_ROLL, position: -0.0500, gain: 1.0 }
       - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
       - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
-  - duration: 0.60
+  - duration: 0.40
     targets:
       - { servo: R_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
       - { servo: L_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
@@ -182,7 +185,7 @@ frames:
       - { servo: L_ANKLE_ROLL, position: -0.0500, gain: 1.0 }
       - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
       - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
-  - duration: 0.80
+  - duration: 0.73
     targets:
       - { servo: R_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
       - { servo: L_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
@@ -194,17 +197,17 @@ frames:
       - { servo: L_HIP_YAW, position: 0.0690, gain: 1.0 }
       - { servo: R_HIP_ROLL, position: -0.2211, gain: 1.0 }
       - { servo: L_HIP_ROLL, position: 0.2211, gain: 1.0 }
-      - { servo: R_HIP_PITCH, position: -1.2000, gain: 1.0 }
-      - { servo: L_HIP_PITCH, position: -1.2000, gain: 1.0 }
-      - { servo: R_KNEE, position: 1.8000, gain: 1.0 }
-      - { servo: L_KNEE, position: 1.8000, gain: 1.0 }
-      - { servo: R_ANKLE_PITCH, position: -0.9000, gain: 1.0 }
-      - { servo: L_ANKLE_PITCH, position: -0.9000, gain: 1.0 }
+      - { servo: R_HIP_PITCH, position: -1.0740, gain: 1.0 }
+      - { servo: L_HIP_PITCH, position: -1.0740, gain: 1.0 }
+      - { servo: R_KNEE, position: 1.9790, gain: 1.0 }
+      - { servo: L_KNEE, position: 1.9790, gain: 1.0 }
+      - { servo: R_ANKLE_PITCH, position: -1.0300, gain: 1.0 }
+      - { servo: L_ANKLE_PITCH, position: -1.0300, gain: 1.0 }
       - { servo: R_ANKLE_ROLL, position: 0.2315, gain: 1.0 }
       - { servo: L_ANKLE_ROLL, position: -0.2315, gain: 1.0 }
       - { servo: HEAD_YAW, position: 0.0000, gain: 1.0 }
       - { servo: HEAD_PITCH, position: 0.0000, gain: 1.0 }
-  - duration: 1.00
+  - duration: 0.87
     targets:
       - { servo: R_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }
       - { servo: L_SHOULDER_PITCH, position: 1.7000, gain: 1.0 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "GetUpScenario.hpp"
@@ -20,6 +21,24 @@ namespace kestrel::module::skill {
         /// The time in an event "... at t".
         double time_of(const std::string& event) {
             return std::stod(event.substr(event.rfind(' ') + 1));
+        }
+
+        // how the robot lies comes from the measured specific force (world up in {t}), whatever Rwt says
+        TEST(LyingFrom, TheSpecificForceDecidesWhichWayIsUp) {
+            const Eigen::Matrix3d wrong = Eigen::Matrix3d::Identity();  // an attitude estimate that says upright
+            EXPECT_EQ(lying_from(Eigen::Vector3d(-9.81, 0.3, -0.2), wrong), filter::Lying::FRONT);
+            EXPECT_EQ(lying_from(Eigen::Vector3d(9.7, -0.4, 0.5), wrong), filter::Lying::BACK);
+            EXPECT_EQ(lying_from(Eigen::Vector3d(0.2, -9.8, 0.1), wrong), filter::Lying::LEFT_SIDE);
+            EXPECT_EQ(lying_from(Eigen::Vector3d(0.2, 9.8, 0.1), wrong), filter::Lying::RIGHT_SIDE);
+            EXPECT_EQ(lying_from(Eigen::Vector3d(0.0, 0.0, -9.81), wrong), filter::Lying::UPSIDE_DOWN);
+            EXPECT_EQ(lying_from(Eigen::Vector3d(1.0, 0.5, 9.7), wrong), filter::Lying::UPRIGHT);
+        }
+
+        // in free fall (under half of g) the accelerometer says nothing: the attitude estimate decides
+        TEST(LyingFrom, FallsBackToTheAttitudeEstimateWithoutGravity) {
+            const Eigen::Matrix3d Rwt_front = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+            EXPECT_EQ(lying_from(Eigen::Vector3d(0.0, 0.0, 3.0), Rwt_front), filter::Lying::FRONT);
+            EXPECT_EQ(lying_from(Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity()), filter::Lying::UPRIGHT);
         }
 
         class GetUpCase : public ::testing::TestWithParam<Lying> {};
