@@ -109,7 +109,7 @@ namespace kestrel::module::skill::test {
     };
 
     inline std::filesystem::path config_root() {
-        const auto root = std::filesystem::temp_directory_path() / "kestrel_get_up_config";
+        auto root = std::filesystem::temp_directory_path() / "kestrel_get_up_config";
         std::filesystem::create_directories(root);
         for (const char* f : {"module/platform/Simulator/config/Simulator.yaml",
                               "module/input/SensorFilter/config/SensorFilter.yaml"}) {
