@@ -108,15 +108,10 @@ namespace kestrel::module::skill::test {
         bool asked_ = false;
     };
 
-    inline std::filesystem::path config_root() {
-        auto root = std::filesystem::temp_directory_path() / "kestrel_get_up_config";
-        std::filesystem::create_directories(root);
-        for (const char* f : {"module/platform/Simulator/config/Simulator.yaml",
-                              "module/input/SensorFilter/config/SensorFilter.yaml"}) {
-            const std::filesystem::path src = std::filesystem::path(KESTREL_SOURCE_DIR) / f;
-            std::filesystem::copy_file(src, root / src.filename(), std::filesystem::copy_options::overwrite_existing);
-        }
-        return root;
+    /// the config folders of the modules the scenario installs, read in place through the search path
+    inline std::vector<std::filesystem::path> config_folders() {
+        const std::filesystem::path source(KESTREL_SOURCE_DIR);
+        return {source / "module/platform/Simulator/config", source / "module/input/SensorFilter/config"};
     }
 
     struct Outcome {
@@ -177,7 +172,10 @@ namespace kestrel::module::skill::test {
 
         Outcome out;
         PowerPlant plant(PowerPlant::stepped());
-        plant.extension<ConfigurationService>().set_layers(ConfigurationLayers{config_root(), "", "", "", 200ms});
+        const auto configs  = config_folders();
+        auto& configuration = plant.extension<ConfigurationService>();
+        configuration.set_layers(ConfigurationLayers{configs.front(), "", "", "", 200ms});
+        configuration.set_search_path(configs);
         plant.install<director::Director>();
         plant.install<platform::Simulator>(world, 0, nullptr);
         plant.install<input::SensorFilter>();
