@@ -20,11 +20,19 @@ namespace kestrel::filter {
         foot_down_.reset();
         fall_.reset();
         velocity_.setZero();
-        started_ = false;
+        started_     = false;
+        disagreeing_ = 0.0;
+        force_lp_.setZero();
     }
 
     Eigen::Isometry3d SensorFusion::Hwr() const {
-        return math::flatten_to_ground(Hwt());
+        // the heading of the torso's swing-twist split, defined even for a torso lying on its front or back
+        const Eigen::Isometry3d Hwt_now = Hwt();
+        Eigen::Isometry3d flat          = Eigen::Isometry3d::Identity();
+        flat.linear() =
+            Eigen::AngleAxisd(math::heading_of(Hwt_now.linear()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        flat.translation() = Eigen::Vector3d(Hwt_now.translation().x(), Hwt_now.translation().y(), 0.0);
+        return flat;
     }
 
     void SensorFusion::update(const SensorFusionInput& in) {
@@ -36,19 +44,31 @@ namespace kestrel::filter {
             const Eigen::Vector3d predicted_up = mahony_.Rwt().conjugate() * Eigen::Vector3d::UnitZ();
             const double disagreement          = std::acos(std::clamp(predicted_up.dot(a / g), -1.0, 1.0));
             const bool at_rest                 = in.quasi_static && std::abs(g - GRAVITY) < 1.0;
-            if (!started_ || (at_rest && disagreement > config_.reseed_angle)) {
-                const double yaw   = started_ ? math::rotation_to_rpy(mahony_.Rwt().toRotationMatrix()).z() : 0.0;
-                const double roll  = std::atan2(a.y(), a.z());
-                const double pitch = std::atan2(-a.x(), std::hypot(a.y(), a.z()));
-                mahony_.reset(Eigen::Quaterniond(math::rpy_to_rotation({roll, pitch, yaw})));
+            // the held disagreement looks at the low-passed specific force (0.1 s), which contact jolts of a
+            // robot lying with its servos on do not push off 1 g
+            force_lp_ = started_ ? Eigen::Vector3d(force_lp_ + std::min(1.0, in.dt / 0.1) * (a - force_lp_)) : a;
+            const double g_lp = force_lp_.norm();
+            const bool held_apart =
+                std::abs(g_lp - GRAVITY) < 1.0 &&
+                std::acos(std::clamp(predicted_up.dot(force_lp_ / g_lp), -1.0, 1.0)) > config_.reseed_angle;
+            disagreeing_ = held_apart ? disagreeing_ + in.dt : 0.0;
+            const bool reseed =
+                !started_ || (at_rest && disagreement > config_.reseed_angle) || disagreeing_ >= config_.reseed_hold;
+            if (reseed) {
+                disagreeing_         = 0.0;
+                const double heading = started_ ? math::heading_of(mahony_.Rwt().toRotationMatrix()) : 0.0;
+                const double roll    = std::atan2(a.y(), a.z());
+                const double pitch   = std::atan2(-a.x(), std::hypot(a.y(), a.z()));
+                mahony_.reset(
+                    Eigen::Quaterniond(math::with_heading(math::rpy_to_rotation({roll, pitch, 0.0}), heading)));
             }
         }
         // attitude: trust gravity more while standing still
         const double kp = in.quasi_static ? config_.mahony.kp_standing : config_.mahony.kp_dynamic;
         mahony_.update(in.dt, in.accelerometer, in.gyroscope, kp);
-        const Eigen::Vector3d rpy = math::rotation_to_rpy(mahony_.Rwt().toRotationMatrix());
-        const Balance balance     = fall_.update(in.dt, mahony_.Rwt().toRotationMatrix());
-        const bool fallen         = balance != Balance::UPRIGHT;
+        const Eigen::Matrix3d Rwt_imu = mahony_.Rwt().toRotationMatrix();
+        const Balance balance         = fall_.update(in.dt, Rwt_imu);
+        const bool fallen             = balance != Balance::UPRIGHT;
 
         foot_down_.update(in.dt, in.foot_load, in.Htl, in.Htr);
 
@@ -56,7 +76,7 @@ namespace kestrel::filter {
             // first tick: anchor on the lower sole, the torso above the origin, heading zero
             const bool left              = in.Htl.translation().z() <= in.Htr.translation().z();
             const Eigen::Isometry3d& Hta = left ? in.Htl : in.Htr;
-            const Eigen::Matrix3d Rwt    = math::rpy_to_rotation({rpy.x(), rpy.y(), 0.0});
+            const Eigen::Matrix3d Rwt    = math::with_heading(Rwt_imu, 0.0);
             Eigen::Isometry3d Hwa        = Eigen::Isometry3d::Identity();
             Hwa.translation()            = Rwt * Hta.translation();
             Hwa.linear()                 = Rwt * Hta.linear();
@@ -65,10 +85,12 @@ namespace kestrel::filter {
             started_ = true;
         }
 
-        // heading: gyro rate about world z fused with the anchor's kinematic heading
+        // heading: gyro rate about world z fused with the anchor's kinematic heading; it replaces the gyro-only
+        // heading of the Mahony attitude through the swing-twist split, which (unlike z-y-x Euler angles) keeps
+        // the tilt of a torso lying on its front or back
         const Eigen::Vector3d world_rate = mahony_.Rwt() * in.gyroscope;
         yaw_.update(in.dt, world_rate.z(), odometry_.kinematic_yaw(in.Htl, in.Htr), fallen);
-        const Eigen::Matrix3d Rwt = math::rpy_to_rotation({rpy.x(), rpy.y(), yaw_.yaw()});
+        const Eigen::Matrix3d Rwt = math::with_heading(Rwt_imu, yaw_.yaw());
 
         const Eigen::Vector3d before = odometry_.Hwt().translation();
         odometry_.update(foot_down_.phase(), in.Htl, in.Htr, Rwt, fallen);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "kestrel/filter/SensorFusion.hpp"
 
+#include <numbers>
+
 #include <gtest/gtest.h>
 
 #include "kestrel/math/Rotation.hpp"
@@ -71,6 +73,83 @@ namespace kestrel::filter {
             fusion.update(in);
             EXPECT_EQ(fusion.Hwt().translation(), frozen);
             EXPECT_EQ(fusion.vTw(), Eigen::Vector3d::Zero());
+        }
+
+        TEST(SensorFusion, AttitudeOfATorsoLyingOnItsFrontOrBackKeepsItsAxes) {
+            // a robot facing `heading` tips forward (front) or backward (back) a quarter turn and lies still; the
+            // heading must not leak into roll (z-y-x angles are singular there and flipped the torso's x axis)
+            for (const double heading : {0.0, 0.7, -2.0}) {
+                for (const double pitch : {std::numbers::pi / 2, -std::numbers::pi / 2}) {
+                    SensorFusion fusion;
+                    SensorFusionInput in;
+                    in.dt                          = 0.01;
+                    in.Htl                         = math::pose_from_rpy({0, 0.135, -0.44}, {0, 0, 0});
+                    in.Htr                         = math::pose_from_rpy({0, -0.135, -0.44}, {0, 0, 0});
+                    const Eigen::Matrix3d Rwt_true = (Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()) *
+                                                      Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()))
+                                                         .toRotationMatrix();
+                    in.accelerometer = Eigen::Vector3d(0, 0, 9.81);
+                    in.quasi_static  = true;
+                    fusion.update(in);
+                    in.accelerometer = Rwt_true.transpose() * Eigen::Vector3d(0, 0, 9.81);
+                    for (int i = 0; i < 300; ++i) {
+                        fusion.update(in);
+                    }
+                    const Eigen::Matrix3d Rwt = fusion.Hwt().linear();
+                    // lying on the front the torso x axis points down, on the back up; its z axis is horizontal
+                    const double x_up = (Rwt * Eigen::Vector3d::UnitX()).z();
+                    EXPECT_NEAR(x_up, pitch > 0 ? -1.0 : 1.0, 0.02) << "heading " << heading << " pitch " << pitch;
+                    EXPECT_NEAR((Rwt * Eigen::Vector3d::UnitZ()).z(), 0.0, 0.02);
+                    EXPECT_NEAR((Rwt * Eigen::Vector3d::UnitY()).z(), 0.0, 0.02);
+                    EXPECT_EQ(fusion.balance(), Balance::FALLEN);
+                }
+            }
+        }
+
+        TEST(SensorFusion, TheGroundFrameOfATorsoLyingOnItsFrontKeepsTheFusedHeading) {
+            // lying on the front tipped 0.05 rad to the side: the torso x axis is almost vertical, so its projection
+            // on the ground points sideways; the ground frame must keep the fused heading (0 here) instead
+            SensorFusion fusion;
+            SensorFusionInput in;
+            in.dt                          = 0.01;
+            in.Htl                         = math::pose_from_rpy({0, 0.135, -0.44}, {0, 0, 0});
+            in.Htr                         = math::pose_from_rpy({0, -0.135, -0.44}, {0, 0, 0});
+            const Eigen::Matrix3d Rwt_true = (Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX()) *
+                                              Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitY()))
+                                                 .toRotationMatrix();
+            in.accelerometer = Rwt_true.transpose() * Eigen::Vector3d(0, 0, 9.81);
+            in.quasi_static  = true;
+            for (int i = 0; i < 10; ++i) {
+                fusion.update(in);
+            }
+            const Eigen::Isometry3d Hwr = fusion.Hwr();
+            EXPECT_NEAR(math::yaw_of(Hwr.linear()), 0.0, 0.1);
+            EXPECT_TRUE((Hwr.linear() * Eigen::Vector3d::UnitZ()).isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
+        }
+
+        TEST(SensorFusion, ARockingRobotLyingDownIsReseededFromGravityWithinASecond) {
+            // stood up, then lies on its front while it still rocks (gyro never quiet): the gain-limited Mahony
+            // correction would need seconds, so the held 1 g disagreement re-seeds roll and pitch
+            SensorFusion fusion;
+            SensorFusionInput in;
+            in.dt            = 0.01;
+            in.Htl           = math::pose_from_rpy({0, 0.135, -0.44}, {0, 0, 0});
+            in.Htr           = math::pose_from_rpy({0, -0.135, -0.44}, {0, 0, 0});
+            in.accelerometer = {0, 0, 9.81};
+            in.quasi_static  = true;
+            fusion.update(in);
+            in.quasi_static = false;
+            const Eigen::Matrix3d Rwt_true =
+                Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+            for (int i = 0; i < 80; ++i) {
+                in.gyroscope     = Eigen::Vector3d(0.0, i % 2 == 0 ? 0.2 : -0.2, 0.0);
+                in.accelerometer = Rwt_true.transpose() * Eigen::Vector3d(0, 0, 9.81) +
+                                   Eigen::Vector3d(0.0, 0.0, i % 3 == 0 ? 2.0 : -1.0);  // contact jolts
+                fusion.update(in);
+            }
+            const Eigen::Matrix3d Rwt = fusion.Hwt().linear();
+            EXPECT_NEAR((Rwt * Eigen::Vector3d::UnitX()).z(), -1.0, 0.05)
+                << "after 0.8 s (the low-pass settles, then the 0.2 s hold) the x axis points down";
         }
 
     }  // namespace

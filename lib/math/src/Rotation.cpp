@@ -40,6 +40,19 @@ namespace kestrel::math {
         return std::atan2(R(1, 0), R(0, 0));
     }
 
+    double heading_of(const Eigen::Matrix3d& R) {
+        // the twist about z of the quaternion q = t s is t = normalise(w, 0, 0, z)
+        const Eigen::Quaterniond q(R);
+        if (std::hypot(q.w(), q.z()) < 1e-9) {
+            return 0.0;
+        }
+        return wrap_angle(2.0 * std::atan2(q.z(), q.w()));
+    }
+
+    Eigen::Matrix3d with_heading(const Eigen::Matrix3d& R, double heading) {
+        return Eigen::AngleAxisd(heading - heading_of(R), Eigen::Vector3d::UnitZ()).toRotationMatrix() * R;
+    }
+
     Eigen::Isometry3d flatten_to_ground(const Eigen::Isometry3d& H) {
         Eigen::Isometry3d flat = Eigen::Isometry3d::Identity();
         flat.linear()          = Eigen::AngleAxisd(yaw_of(H.linear()), Eigen::Vector3d::UnitZ()).toRotationMatrix();

@@ -24,5 +24,6 @@ fall:
   recover_time: 0.5          # s, ... held this long
 velocity_time_constant: [0.05, 0.05]  # s, low-pass of the torso velocity (x, y)
 reseed_angle: 0.5           # rad, at rest an accelerometer this far off the estimate re-seeds roll/pitch
+reseed_hold: 0.2            # s, the same disagreement at 1 g re-seeds after this long even while the gyro moves
 use_touch_sensors: true
 history: 100                 # samples of Htw kept for image-time lookups

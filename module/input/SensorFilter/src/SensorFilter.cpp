@@ -66,6 +66,7 @@ namespace kestrel::module::input {
             .object("fall", c.fusion.fall)
             .field("velocity_time_constant", c.fusion.velocity_time_constant, config::Range{0.001, 10.0}, "s")
             .field("reseed_angle", c.fusion.reseed_angle, config::Range{0.05, 3.2}, "rad")
+            .field("reseed_hold", c.fusion.reseed_hold, config::Range{0.0, 10.0}, "s")
             .field("use_touch_sensors", c.use_touch_sensors)
             .field("history", c.history, config::Range{1, 10000});
     }

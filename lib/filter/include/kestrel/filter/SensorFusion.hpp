@@ -24,6 +24,10 @@ namespace kestrel::filter {
         Eigen::Vector2d velocity_time_constant{0.05, 0.05};
         /// rad: at rest, an accelerometer this far from the estimated "up" re-seeds roll and pitch from gravity
         double reseed_angle = 0.5;
+        /// s: the same disagreement re-seeds without the gyro being quiet once it has lasted this long with the
+        /// accelerometer reading 1 g (a settling or rocking robot after a fall; no walk tilts the specific force
+        /// that far at 1 g, and Mahony's correction vanishes for an estimate turned half round)
+        double reseed_hold = 0.2;
     };
 
     /// One tick of proprioception.
@@ -73,6 +77,8 @@ namespace kestrel::filter {
         Eigen::Vector3d velocity_          = Eigen::Vector3d::Zero();
         Eigen::Vector3d previous_position_ = Eigen::Vector3d::Zero();
         bool started_                      = false;
+        double disagreeing_                = 0.0;  ///< s the low-passed specific force has disagreed at 1 g
+        Eigen::Vector3d force_lp_          = Eigen::Vector3d::Zero();  ///< m/s^2, low-passed accelerometer
     };
 
 }  // namespace kestrel::filter

@@ -21,6 +21,15 @@ namespace kestrel::math {
     /// The rotation's yaw about z alone: the heading of its x axis projected on the x-y plane; rad.
     [[nodiscard]] double yaw_of(const Eigen::Matrix3d& R);
 
+    /// The rotation's heading about the world z axis from its swing-twist decomposition R = Rz(heading) S, where
+    /// the swing S turns about a horizontal axis only; rad. Unlike yaw_of and the z-y-x yaw it stays defined for a
+    /// torso lying on its front or back (x axis vertical); only a half turn about a horizontal axis (upside down)
+    /// has no heading (0 is returned). Equal to yaw_of when the z axis is vertical.
+    [[nodiscard]] double heading_of(const Eigen::Matrix3d& R);
+
+    /// R with its heading (heading_of) replaced by `heading`, its tilt kept: Rz(heading) Rz(-heading_of(R)) R.
+    [[nodiscard]] Eigen::Matrix3d with_heading(const Eigen::Matrix3d& R, double heading);
+
     /// The transform flattened onto the ground plane: z = 0, roll = pitch = 0, keeping x, y and the heading.
     [[nodiscard]] Eigen::Isometry3d flatten_to_ground(const Eigen::Isometry3d& H);
 
