@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: MIT
 // GetUp through the Director on the simulated NUgus (Simulator, SensorFilter, Servos, Script, GetUp in one stepped
 // plant), laid on its front, back or a side with a seeded heading, tilt and joint pose: GetUp reports FALLEN,
-// rolls onto the back (front: RollToBack, a side: RollSideToBack), plays StandUpBack, reports STANDING once the
-// last script has played (not before) and is Done; the robot must stand within the scripts' length + 1 s.
+// plays StandUpFront from the front and StandUpBack from the back (a side rolls over first), reports STANDING once
+// the last script has played (not before) and is Done; the robot must stand within the scripts' length + 1 s.
 #include <algorithm>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "GetUpScenario.hpp"
@@ -20,6 +21,24 @@ namespace kestrel::module::skill {
         /// The time in an event "... at t".
         double time_of(const std::string& event) {
             return std::stod(event.substr(event.rfind(' ') + 1));
+        }
+
+        // how the robot lies comes from the measured specific force (world up in {t}), whatever Rwt says
+        TEST(LyingFrom, TheSpecificForceDecidesWhichWayIsUp) {
+            const Eigen::Matrix3d wrong = Eigen::Matrix3d::Identity();  // an attitude estimate that says upright
+            EXPECT_EQ(lying_from(Eigen::Vector3d(-9.81, 0.3, -0.2), wrong), filter::Lying::FRONT);
+            EXPECT_EQ(lying_from(Eigen::Vector3d(9.7, -0.4, 0.5), wrong), filter::Lying::BACK);
+            EXPECT_EQ(lying_from(Eigen::Vector3d(0.2, -9.8, 0.1), wrong), filter::Lying::LEFT_SIDE);
+            EXPECT_EQ(lying_from(Eigen::Vector3d(0.2, 9.8, 0.1), wrong), filter::Lying::RIGHT_SIDE);
+            EXPECT_EQ(lying_from(Eigen::Vector3d(0.0, 0.0, -9.81), wrong), filter::Lying::UPSIDE_DOWN);
+            EXPECT_EQ(lying_from(Eigen::Vector3d(1.0, 0.5, 9.7), wrong), filter::Lying::UPRIGHT);
+        }
+
+        // in free fall (under half of g) the accelerometer says nothing: the attitude estimate decides
+        TEST(LyingFrom, FallsBackToTheAttitudeEstimateWithoutGravity) {
+            const Eigen::Matrix3d Rwt_front = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+            EXPECT_EQ(lying_from(Eigen::Vector3d(0.0, 0.0, 3.0), Rwt_front), filter::Lying::FRONT);
+            EXPECT_EQ(lying_from(Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity()), filter::Lying::UPRIGHT);
         }
 
         class GetUpCase : public ::testing::TestWithParam<Lying> {};
@@ -38,13 +57,8 @@ namespace kestrel::module::skill {
                     last_script_start = time_of(e);
                 }
             }
-            // the rolls and then StandUpBack; RollToBack may end on a side, then RollSideToBack follows (the
-            // deadline below still counts RollToBack and StandUpBack only)
-            std::vector<std::string> expected = test::scripts_for(GetParam());
-            if (GetParam() == Lying::FRONT && played.size() == 3) {
-                expected.insert(expected.begin() + 1, "RollSideToBack");
-            }
-            EXPECT_EQ(played, expected) << what;
+            // the front and back get-up scripts directly, a side rolls first
+            EXPECT_EQ(played, test::scripts_for(GetParam())) << what;
             // the robot stands within the scripts' length + 1 s and still stands 1 s later
             EXPECT_TRUE(out.stood) << what;
             const auto fallen = std::find_if(out.events.begin(), out.events.end(), [](const std::string& e) {
