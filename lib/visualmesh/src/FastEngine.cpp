@@ -329,7 +329,8 @@ namespace kestrel::visualmesh {
             const auto [begin, end] = block(t);
             // sample the image for this block; -1 for the null node
             detail::sample_inputs(*image, *points, begin, end, features[0].data(), INPUT_STRIDE);
-            // the padding float of each input row is read (times a zero weight) by two-channel loads: keep it 0
+            // the padding float of each input row is read (times a zero weight) by the pair and quad broadcasts: keep
+            // it 0
             for (int32_t i = begin; i < end; ++i) {
                 features[0].data()[static_cast<std::size_t>(i) * INPUT_STRIDE + 3] = 0.0F;
             }
