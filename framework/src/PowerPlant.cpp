@@ -103,6 +103,14 @@ namespace kestrel {
                 at(size_) = std::move(task);
                 ++size_;
             }
+            void push_front(Task&& task) {
+                if (size_ == slots_.size()) {
+                    grow();
+                }
+                head_ = (head_ + slots_.size() - 1) & (slots_.size() - 1);
+                at(0) = std::move(task);
+                ++size_;
+            }
             /// remove element i, keeping the order of the rest
             Task take(std::size_t i) {
                 Task out = std::move(at(i));
@@ -147,7 +155,7 @@ namespace kestrel {
 
     void Task::release() noexcept {
         if (counted_ && reaction) {
-            reaction->active_.fetch_sub(1, std::memory_order_acq_rel);
+            reaction->finished_.fetch_add(1, std::memory_order_acq_rel);
         }
         counted_ = false;
     }
@@ -199,7 +207,9 @@ namespace kestrel {
         std::array<TaskQueue, BANDS> pool;
         std::array<TaskQueue, BANDS> main;
         std::size_t queued = 0;
-        std::atomic<long> pool_queued{0};  ///< readable without the lock, for spinning workers (may lag the queue)
+        std::atomic<long> pool_queued{0};     ///< readable without the lock, for spinning workers (may lag the queue)
+        std::atomic<unsigned> pool_bands{0};  ///< bit b: pool band b is not empty (written under the lock)
+        std::atomic<bool> dropping{false};    ///< a forced shutdown began: batched tasks not yet run are dropped
         std::unordered_map<TypeKey, int> groups_held;
         int running          = 0;
         int sleepers         = 0;
@@ -244,13 +254,14 @@ namespace kestrel {
                 return false;
             }
             if (r->buffer_ != std::numeric_limits<std::size_t>::max()) {
-                if (static_cast<std::size_t>(r->active_.fetch_add(1, std::memory_order_acq_rel)) >= r->buffer_) {
-                    r->active_.fetch_sub(1, std::memory_order_acq_rel);
+                const int before = r->started_.fetch_add(1, std::memory_order_acq_rel);
+                if (static_cast<std::size_t>(before - r->finished_.load(std::memory_order_acquire)) >= r->buffer_) {
+                    r->started_.fetch_sub(1, std::memory_order_acq_rel);
                     r->stats_.blocked.fetch_add(1, std::memory_order_relaxed);
                     return false;
                 }
             } else {
-                r->active_.fetch_add(1, std::memory_order_acq_rel);
+                r->started_.fetch_add(1, std::memory_order_relaxed);
             }
             task.reaction = r;
             task.counted_ = true;
@@ -291,9 +302,13 @@ namespace kestrel {
                 if ((state == State::STOPPING || state == State::STOPPED) && !task.shutdown_) {
                     refused = std::move(task);
                 } else {
-                    const bool on_main = task.reaction->main_thread_ && plant.options_.mode == Mode::THREADED;
-                    auto& queues       = on_main ? main : pool;
-                    queues.at(band_of(task.priority)).push_back(std::move(task));
+                    const bool on_main     = task.reaction->main_thread_ && plant.options_.mode == Mode::THREADED;
+                    auto& queues           = on_main ? main : pool;
+                    const std::size_t band = band_of(task.priority);
+                    queues.at(band).push_back(std::move(task));
+                    if (!on_main) {
+                        mark_band(band);
+                    }
                     ++queued;
                     to_pool     = !on_main;
                     wake_main   = on_main;
@@ -407,6 +422,9 @@ namespace kestrel {
                         continue;
                     }
                     std::optional<Task> task(queue.take(i));
+                    if (from_pool && queue.empty()) {
+                        clear_band(static_cast<std::size_t>(&queue - queues.data()));
+                    }
                     --queued;
                     if (from_pool) {
                         pool_queued.fetch_sub(1, std::memory_order_release);
@@ -461,23 +479,107 @@ namespace kestrel {
             }
         }
 
+        // the band bits change only under the lock; they are read without it by a worker running a batch
+        void mark_band(std::size_t band) {
+            const unsigned bit = 1U << band;
+            if ((pool_bands.load(std::memory_order_relaxed) & bit) == 0) {
+                pool_bands.fetch_or(bit, std::memory_order_release);
+            }
+        }
+        void clear_band(std::size_t band) { pool_bands.fetch_and(~(1U << band), std::memory_order_release); }
+        /// a task of a band above `band` is queued (it must run before the rest of a batch of `band`)
+        bool higher_queued(std::size_t band) const {
+            return (pool_bands.load(std::memory_order_acquire) & ((1U << band) - 1U)) != 0;
+        }
+
+        static constexpr std::size_t MAX_BATCH = 32;
+
+        /// after pop() took `first` (lock held): more tasks of the same band straight behind it, FIFO, as long as
+        /// they need no group, at most a fair share of the band per worker. One lock round then serves many tasks,
+        /// which is what lets a busy producer and a worker on two cores stop passing the lock back and forth
+        void take_more(std::size_t band, std::vector<Task>& batch) {
+            TaskQueue& queue      = pool.at(band);
+            const auto workers    = static_cast<std::size_t>(std::max(1, plant.options_.threads));
+            const std::size_t cap = std::min(MAX_BATCH, 1 + queue.size() / workers);
+            while (batch.size() < cap && !queue.empty() && queue.at(0).reaction->groups_.empty()) {
+                Task task = queue.take(0);
+                if (!task.idle_) {
+                    work_since_idle = true;
+                }
+                batch.push_back(std::move(task));
+            }
+            const auto more = static_cast<long>(batch.size()) - 1;
+            if (queue.empty()) {
+                clear_band(band);
+            }
+            queued -= static_cast<std::size_t>(more);
+            running += static_cast<int>(more);
+            pool_queued.fetch_sub(more, std::memory_order_release);
+        }
+
+        /// run a batch outside the lock (held on entry and on return). A higher-priority task that arrives in the
+        /// meantime gets the rest of the batch handed back to the front of its band, so priorities hold as if the
+        /// tasks had been taken one at a time; a forced shutdown drops what has not run.
+        void run_batch(std::unique_lock<std::mutex>& lock, std::size_t band, std::vector<Task>& batch) {
+            lock.unlock();
+            std::size_t ran                                = 0;
+            const std::shared_ptr<Reaction> first_reaction = batch.front().reaction;
+            for (; ran < batch.size(); ++ran) {
+                if (ran > 0 && (higher_queued(band) || dropping.load(std::memory_order_relaxed))) {
+                    break;
+                }
+                run_task(batch[ran]);
+                batch[ran] = Task{};  // the data is released outside the lock
+            }
+            const bool drop = dropping.load(std::memory_order_relaxed);
+            std::vector<Task> dropped;
+            acquire(lock);
+            // hand back (or drop) what did not run, keeping its order at the front of the band
+            const std::size_t left = batch.size() - ran;
+            if (left > 0) {
+                running -= static_cast<int>(left);
+                if (drop) {
+                    for (std::size_t i = ran; i < batch.size(); ++i) {
+                        dropped.push_back(std::move(batch[i]));
+                    }
+                } else {
+                    for (std::size_t i = batch.size(); i-- > ran;) {
+                        pool.at(band).push_front(std::move(batch[i]));
+                    }
+                    queued += left;
+                    pool_queued.fetch_add(static_cast<long>(left), std::memory_order_release);
+                    mark_band(band);
+                }
+            }
+            batch.clear();
+            // the first task may hold groups (a batch of one); the others hold none
+            running -= static_cast<int>(ran) - 1;
+            const bool idle = finish(*first_reaction);
+            if (!dropped.empty() || idle) {
+                lock.unlock();
+                dropped.clear();
+                if (idle) {
+                    fire_idle();
+                }
+                acquire(lock);
+            }
+        }
+
         void worker_loop() {
             std::unique_lock lock(mutex);
+            std::vector<Task> batch;
+            batch.reserve(MAX_BATCH);
             bool spun = false;
             while (true) {
                 if (auto task = pop(pool, true)) {
-                    spun = false;
-                    lock.unlock();
-                    run_task(*task);
-                    // the task and its data are destroyed outside the lock; the reaction stays for finish()
-                    const std::shared_ptr<Reaction> reaction = task->reaction;
-                    task.reset();
-                    acquire(lock);
-                    if (finish(*reaction)) {
-                        lock.unlock();
-                        fire_idle();
-                        acquire(lock);
+                    spun                   = false;
+                    const std::size_t band = band_of(task->priority);
+                    const bool grouped     = !task->reaction->groups_.empty();
+                    batch.push_back(std::move(*task));
+                    if (!grouped) {
+                        take_more(band, batch);
                     }
+                    run_batch(lock, band, batch);
                     continue;
                 }
                 if (state == State::STOPPING &&
@@ -832,6 +934,7 @@ namespace kestrel {
                 shutdown_tasks.clear();
             }
             if (force) {
+                s.dropping.store(true, std::memory_order_relaxed);
                 for (auto* queues : {&s.pool, &s.main}) {
                     for (auto& q : *queues) {
                         s.queued -= q.size();
@@ -840,6 +943,9 @@ namespace kestrel {
                         }
                         while (!q.empty()) {
                             dropped.push_back(q.take(0));
+                        }
+                        if (queues == &s.pool) {
+                            s.pool_bands.store(0, std::memory_order_release);
                         }
                     }
                 }

@@ -386,6 +386,58 @@ TEST(PowerPlant, SteppedModeOrdersByPriorityThenFifo) {
     EXPECT_EQ(r.snapshot(), (std::vector<std::string>{"high", "normal", "low", "low1"}));
 }
 
+namespace {
+    /// the first low task emits a high one while the rest of the lows are queued behind it
+    class Overtaker : public Reactor {
+    public:
+        explicit Overtaker(Environment env) : Reactor(std::move(env)) {
+            on<Trigger<Go>>().then([this] {
+                started = true;
+                release.get_future().wait();
+            });
+            on<Trigger<A>, Priority::LOW>().then([this](const A& a) {
+                record("low" + std::to_string(a.value));
+                if (a.value == 0) {
+                    emit(std::make_unique<High>());
+                }
+            });
+            on<Trigger<High>, Priority::HIGH>().then([this] { record("high"); });
+        }
+        void record(const std::string& what) {
+            const std::lock_guard lock(mutex);
+            order.push_back(what);
+        }
+        std::vector<std::string> snapshot() {
+            const std::lock_guard lock(mutex);
+            return order;
+        }
+        std::promise<void> release;
+        std::atomic<bool> started{false};
+        std::mutex mutex;
+        std::vector<std::string> order;
+    };
+}  // namespace
+
+TEST(PowerPlant, AHigherPriorityTaskOvertakesTheLowerOnesAWorkerAlreadyTookTogether) {
+    // one worker takes queued tasks of a band several at a time; a higher-priority task that arrives meanwhile
+    // must still run next, as if they had been taken one by one
+    PowerPlant plant(threaded(1));
+    auto& r = plant.install<Overtaker>();
+    Running running(plant);
+    plant.emit(std::make_unique<Go>());
+    ASSERT_TRUE(eventually([&] { return r.started.load(); }));
+    for (int i = 0; i < 10; ++i) {
+        plant.emit(std::make_unique<A>(A{i}));
+    }
+    r.release.set_value();
+    ASSERT_TRUE(eventually([&] { return r.snapshot().size() == 11; }));
+    std::vector<std::string> expected{"low0", "high"};
+    for (int i = 1; i < 10; ++i) {
+        expected.push_back("low" + std::to_string(i));
+    }
+    EXPECT_EQ(r.snapshot(), expected);
+}
+
 TEST(PowerPlant, ThousandsOfQueuedTasksKeepPriorityAndFifoOrder) {
     // far more queued tasks than the queues first hold: growing them must keep every band's order
     PowerPlant plant(PowerPlant::stepped());

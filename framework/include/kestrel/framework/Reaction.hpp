@@ -54,15 +54,17 @@ namespace kestrel {
         }
     };
 
-    /// Per-reaction counters, cheap (relaxed atomics). Times are steady-clock nanoseconds of the callbacks.
+    /// Per-reaction counters, cheap (relaxed atomics). Times are steady-clock nanoseconds of the callbacks. The
+    /// counters the emitting thread writes and those the running thread writes sit on separate cache lines, so a
+    /// producer and a worker on two cores do not pass one line back and forth for every message.
     struct ReactionStatistics {
         std::atomic<std::uint64_t> created{0};       ///< tasks created
         std::atomic<std::uint64_t> missing_data{0};  ///< triggers dropped because a required datum was never emitted
         std::atomic<std::uint64_t> blocked{0};       ///< triggers dropped by Buffer<N>/Single
-        std::atomic<std::uint64_t> runs{0};          ///< callbacks completed (with or without exception)
-        std::atomic<std::uint64_t> exceptions{0};    ///< callbacks that threw
-        std::atomic<std::uint64_t> total_ns{0};      ///< summed callback time
-        std::atomic<std::uint64_t> max_ns{0};        ///< longest callback
+        alignas(64) std::atomic<std::uint64_t> runs{0};  ///< callbacks completed (with or without exception)
+        std::atomic<std::uint64_t> exceptions{0};        ///< callbacks that threw
+        std::atomic<std::uint64_t> total_ns{0};          ///< summed callback time
+        std::atomic<std::uint64_t> max_ns{0};            ///< longest callback
     };
 
     /// What precondition() and get() hooks see when a task is being created (on the emitting thread).
@@ -253,7 +255,9 @@ namespace kestrel {
         [[nodiscard]] bool main_thread() const { return main_thread_; }
         [[nodiscard]] std::size_t buffer() const { return buffer_; }
         /// Tasks of this reaction that exist (queued or running).
-        [[nodiscard]] int active_tasks() const { return active_.load(std::memory_order_acquire); }
+        [[nodiscard]] int active_tasks() const {
+            return started_.load(std::memory_order_acquire) - finished_.load(std::memory_order_acquire);
+        }
         [[nodiscard]] const ReactionStatistics& statistics() const { return stats_; }
 
         /// Per-reaction state a word made at bind (BindContext::make_state), or null.
@@ -283,7 +287,9 @@ namespace kestrel {
         const std::string reactor_name_;
         std::atomic<bool> enabled_{true};
         std::atomic<bool> bound_{true};
-        std::atomic<int> active_{0};
+        // tasks made (by emitting threads) and released (by running threads), each on its own cache line
+        alignas(64) std::atomic<int> started_{0};
+        alignas(64) std::atomic<int> finished_{0};
         ReactionStatistics stats_;
 
         // descriptor, written only while binding
