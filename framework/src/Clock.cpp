@@ -10,6 +10,7 @@ namespace kestrel {
             epoch_ =
                 time_point(std::chrono::duration_cast<duration>(std::chrono::system_clock::now().time_since_epoch()));
         }
+        publish();
     }
 
     Clock::time_point Clock::now_locked() const {
@@ -24,8 +25,39 @@ namespace kestrel {
     }
 
     Clock::time_point Clock::now() const {
-        const std::lock_guard lock(mutex_);
-        return now_locked();
+        // every task reads the clock when it is made: no lock on this path
+        while (true) {
+            const std::uint64_t before = seq_.load(std::memory_order_acquire);
+            if ((before & 1U) != 0) {
+                continue;
+            }
+            // acquire loads keep the second look at seq_ after them (no fences: ThreadSanitizer has none)
+            const time_point epoch(duration(published_epoch_.load(std::memory_order_acquire)));
+            const std::chrono::steady_clock::time_point base(
+                std::chrono::steady_clock::duration(published_base_.load(std::memory_order_acquire)));
+            const double rtf = published_rtf_.load(std::memory_order_acquire);
+            if (seq_.load(std::memory_order_relaxed) != before) {
+                continue;
+            }
+            if (source_ == Source::SIMULATED || rtf == 0.0) {
+                return epoch;
+            }
+            const auto real = std::chrono::steady_clock::now() - base;
+            if (rtf == 1.0) {
+                return epoch + std::chrono::duration_cast<duration>(real);
+            }
+            return epoch + duration(static_cast<rep>(static_cast<double>(real.count()) * rtf));
+        }
+    }
+
+    void Clock::publish() {
+        const std::uint64_t seq = seq_.load(std::memory_order_relaxed);
+        // release stores: none of them becomes visible before the odd sequence number
+        seq_.store(seq + 1, std::memory_order_relaxed);
+        published_epoch_.store(epoch_.time_since_epoch().count(), std::memory_order_release);
+        published_base_.store(base_.time_since_epoch().count(), std::memory_order_release);
+        published_rtf_.store(rtf_, std::memory_order_release);
+        seq_.store(seq + 2, std::memory_order_release);
     }
 
     void Clock::set(time_point t) {
@@ -33,6 +65,7 @@ namespace kestrel {
             const std::lock_guard lock(mutex_);
             epoch_ = t;
             base_  = std::chrono::steady_clock::now();
+            publish();
         }
         notify();
     }
@@ -50,6 +83,7 @@ namespace kestrel {
                 paused_rtf_ = rtf_;
             }
             rtf_ = rtf;
+            publish();
         }
         notify();
     }

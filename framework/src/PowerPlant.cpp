@@ -79,11 +79,15 @@ namespace kestrel {
         /// take a briefly-held lock by spinning on try_lock first: a futex sleep and wake-up costs far more than
         /// the few hundred nanoseconds the other side holds the scheduler lock
         void acquire(std::unique_lock<std::mutex>& lock) {
-            for (int i = 0; i < 256; ++i) {
+            // each try is an atomic write to the lock's cache line: try rarely, or the spinner keeps taking the line
+            // from the thread that holds the lock and slows its unlock
+            for (int i = 0; i < 32; ++i) {
                 if (lock.try_lock()) {
                     return;
                 }
-                cpu_relax();
+                for (int k = 0; k < 8; ++k) {
+                    cpu_relax();
+                }
             }
             lock.lock();
         }
@@ -128,6 +132,11 @@ namespace kestrel {
                 while (size_ > 0) {
                     take(0);
                 }
+            }
+            void swap(TaskQueue& other) noexcept {
+                slots_.swap(other.slots_);
+                std::swap(head_, other.head_);
+                std::swap(size_, other.size_);
             }
 
         private:
@@ -199,32 +208,61 @@ namespace kestrel {
         std::atomic<std::uint64_t> next_task{1};
         std::atomic<std::uint64_t> next_reaction{1};
 
-        // scheduler: everything below is guarded by `mutex`
-        std::mutex mutex;
+        // scheduler: everything below is guarded by `mutex`. What every enqueue and every batch touch shares the
+        // mutex's cache line, so a producer and a worker on two cores pass one line per hand-off, not five
+        alignas(64) std::mutex mutex;
+        std::size_t queued = 0;
+        std::atomic<long> pool_queued{0};  ///< readable without the lock, for spinning workers (may lag the queue)
+        int sleepers = 0;
+        std::atomic<unsigned> pool_bands{0};  ///< bit b: pool band b is not empty (written under the lock)
+        alignas(64) std::array<TaskQueue, BANDS> pool;
+        /// queued pool tasks per band that a whole-band take must not carry off: grouped ones and Idle ones
+        std::array<std::size_t, BANDS> special_queued{};
+        std::array<TaskQueue, BANDS> main;
         std::condition_variable work_cv;
         std::condition_variable main_cv;
         std::condition_variable timer_cv;
-        std::array<TaskQueue, BANDS> pool;
-        std::array<TaskQueue, BANDS> main;
-        std::size_t queued = 0;
-        std::atomic<long> pool_queued{0};     ///< readable without the lock, for spinning workers (may lag the queue)
-        std::atomic<unsigned> pool_bands{0};  ///< bit b: pool band b is not empty (written under the lock)
-        std::atomic<bool> dropping{false};    ///< a forced shutdown began: batched tasks not yet run are dropped
+        std::atomic<bool> dropping{false};  ///< a forced shutdown began: batched tasks not yet run are dropped
         std::unordered_map<TypeKey, int> groups_held;
         int running          = 0;
-        int sleepers         = 0;
         int pending_delays   = 0;
         bool work_since_idle = true;
         bool stop_requested  = false;
         bool force_requested = false;
         bool draining        = false;
         State state          = State::INIT;
+        bool closed          = false;  ///< the plant is being destroyed: no task may be queued any more
         std::vector<Emission> initialize_queue;
         std::map<TimerKey, Timer> timers;
         std::uint64_t timer_seq = 0;
         std::vector<std::pair<std::weak_ptr<Reaction>, Clock::duration>> unarmed_every;
 
+        // entries are never removed, so a lock-free open-addressing index in front of the map serves every emit
+        // (a reader-writer lock costs two atomic updates per emit); types beyond its probe range use the map
+        static constexpr std::size_t TYPE_SLOTS = 512;  ///< a power of two
+        static constexpr std::size_t TYPE_PROBE = 8;
+        struct TypeSlot {
+            std::atomic<TypeKey> key{nullptr};
+            std::atomic<TypeEntry*> entry{nullptr};  ///< written before key
+        };
+        std::array<TypeSlot, TYPE_SLOTS> type_slots;
+        static std::size_t slot_of(TypeKey type) {
+            const auto bits = reinterpret_cast<std::uintptr_t>(type);  // NOLINT: hashing an address
+            return static_cast<std::size_t>((bits >> 3U) * 0x9E3779B97F4A7C15ULL >> 40U) & (TYPE_SLOTS - 1);
+        }
+
         TypeEntry* find(TypeKey type) const {
+            const std::size_t home = slot_of(type);
+            for (std::size_t i = 0; i < TYPE_PROBE; ++i) {
+                const TypeSlot& slot = type_slots[(home + i) & (TYPE_SLOTS - 1)];
+                const TypeKey key    = slot.key.load(std::memory_order_acquire);
+                if (key == type) {
+                    return slot.entry.load(std::memory_order_relaxed);
+                }
+                if (key == nullptr) {
+                    break;
+                }
+            }
             const std::shared_lock lock(types_mutex);
             auto it = types.find(type);
             return it == types.end() ? nullptr : it->second.get();
@@ -237,6 +275,16 @@ namespace kestrel {
             auto& slot = types[type];
             if (!slot) {
                 slot = std::make_unique<TypeEntry>();
+                // index it (under the lock, so slots are claimed one at a time)
+                const std::size_t home = slot_of(type);
+                for (std::size_t i = 0; i < TYPE_PROBE; ++i) {
+                    TypeSlot& s = type_slots[(home + i) & (TYPE_SLOTS - 1)];
+                    if (s.key.load(std::memory_order_relaxed) == nullptr) {
+                        s.entry.store(slot.get(), std::memory_order_relaxed);
+                        s.key.store(type, std::memory_order_release);
+                        break;
+                    }
+                }
             }
             return *slot;
         }
@@ -263,7 +311,7 @@ namespace kestrel {
             } else {
                 r->started_.fetch_add(1, std::memory_order_relaxed);
             }
-            task.reaction = r;
+            task.reaction = r.get();
             task.counted_ = true;
             const TaskContext ctx(plant, *r, emission);
             if (r->precondition_ && !r->precondition_(ctx)) {
@@ -299,15 +347,17 @@ namespace kestrel {
             {
                 std::unique_lock lock(mutex, std::defer_lock);
                 acquire(lock);
-                if ((state == State::STOPPING || state == State::STOPPED) && !task.shutdown_) {
+                if (closed || ((state == State::STOPPING || state == State::STOPPED) && !task.shutdown_)) {
                     refused = std::move(task);
                 } else {
                     const bool on_main     = task.reaction->main_thread_ && plant.options_.mode == Mode::THREADED;
                     auto& queues           = on_main ? main : pool;
                     const std::size_t band = band_of(task.priority);
+                    const bool special     = !task.reaction->groups_.empty() || task.idle_;
                     queues.at(band).push_back(std::move(task));
                     if (!on_main) {
                         mark_band(band);
+                        special_queued.at(band) += special ? 1 : 0;
                     }
                     ++queued;
                     to_pool     = !on_main;
@@ -422,8 +472,14 @@ namespace kestrel {
                         continue;
                     }
                     std::optional<Task> task(queue.take(i));
-                    if (from_pool && queue.empty()) {
-                        clear_band(static_cast<std::size_t>(&queue - queues.data()));
+                    if (from_pool) {
+                        const auto band = static_cast<std::size_t>(&queue - queues.data());
+                        if (!task->reaction->groups_.empty() || task->idle_) {
+                            --special_queued.at(band);
+                        }
+                        if (queue.empty()) {
+                            clear_band(band);
+                        }
                     }
                     --queued;
                     if (from_pool) {
@@ -494,66 +550,82 @@ namespace kestrel {
 
         static constexpr std::size_t MAX_BATCH = 32;
 
-        /// after pop() took `first` (lock held): more tasks of the same band straight behind it, FIFO, as long as
-        /// they need no group, at most a fair share of the band per worker. One lock round then serves many tasks,
-        /// which is what lets a busy producer and a worker on two cores stop passing the lock back and forth
-        void take_more(std::size_t band, std::vector<Task>& batch) {
-            TaskQueue& queue      = pool.at(band);
-            const auto workers    = static_cast<std::size_t>(std::max(1, plant.options_.threads));
-            const std::size_t cap = std::min(MAX_BATCH, 1 + queue.size() / workers);
-            while (batch.size() < cap && !queue.empty() && queue.at(0).reaction->groups_.empty()) {
-                Task task = queue.take(0);
-                if (!task.idle_) {
-                    work_since_idle = true;
-                }
-                batch.push_back(std::move(task));
+        /// after pop() took an ungrouped task of `band` (lock held): the tasks straight behind it, FIFO, into the
+        /// worker's own queue `rest`, as long as they need no group, at most a fair share of the band per worker.
+        /// With one worker and nothing special queued the whole band is taken by swapping rings (constant time).
+        /// One short lock round then serves many tasks, so a producer and a worker on two cores stop passing the
+        /// lock back and forth for every message
+        void take_more(std::size_t band, TaskQueue& rest) {
+            TaskQueue& queue = pool.at(band);
+            if (queue.empty()) {
+                return;
             }
-            const auto more = static_cast<long>(batch.size()) - 1;
+            if (plant.options_.threads == 1 && special_queued.at(band) == 0) {
+                rest.swap(queue);
+                work_since_idle = true;  // nothing in it was an Idle task
+            } else {
+                const auto workers    = static_cast<std::size_t>(std::max(1, plant.options_.threads));
+                const std::size_t cap = std::min(MAX_BATCH, queue.size() / workers);
+                while (rest.size() < cap && !queue.empty() && queue.at(0).reaction->groups_.empty()) {
+                    Task task = queue.take(0);
+                    if (task.idle_) {
+                        --special_queued.at(band);
+                    } else {
+                        work_since_idle = true;
+                    }
+                    rest.push_back(std::move(task));
+                }
+            }
             if (queue.empty()) {
                 clear_band(band);
             }
-            queued -= static_cast<std::size_t>(more);
+            const std::size_t more = rest.size();
+            queued -= more;
             running += static_cast<int>(more);
-            pool_queued.fetch_sub(more, std::memory_order_release);
+            pool_queued.fetch_sub(static_cast<long>(more), std::memory_order_release);
         }
 
-        /// run a batch outside the lock (held on entry and on return). A higher-priority task that arrives in the
-        /// meantime gets the rest of the batch handed back to the front of its band, so priorities hold as if the
+        /// run `first` and then `rest` outside the lock (held on entry and on return). A higher-priority task that
+        /// arrives in the meantime gets the rest handed back to the front of its band, so priorities hold as if the
         /// tasks had been taken one at a time; a forced shutdown drops what has not run.
-        void run_batch(std::unique_lock<std::mutex>& lock, std::size_t band, std::vector<Task>& batch) {
+        void run_batch(std::unique_lock<std::mutex>& lock, std::size_t band, Task first, TaskQueue& rest) {
             lock.unlock();
-            std::size_t ran                                = 0;
-            const std::shared_ptr<Reaction> first_reaction = batch.front().reaction;
-            for (; ran < batch.size(); ++ran) {
-                if (ran > 0 && (higher_queued(band) || dropping.load(std::memory_order_relaxed))) {
-                    break;
-                }
-                run_task(batch[ran]);
-                batch[ran] = Task{};  // the data is released outside the lock
+            Reaction* const first_reaction = first.reaction;
+            run_task(first);
+            first           = Task{};  // the data is released outside the lock
+            std::size_t ran = 0;
+            while (!rest.empty() && !higher_queued(band) && !dropping.load(std::memory_order_relaxed)) {
+                Task task = rest.take(0);
+                run_task(task);
+                ++ran;
             }
-            const bool drop = dropping.load(std::memory_order_relaxed);
-            std::vector<Task> dropped;
+            TaskQueue dropped;
             acquire(lock);
             // hand back (or drop) what did not run, keeping its order at the front of the band
-            const std::size_t left = batch.size() - ran;
+            const std::size_t left = rest.size();
             if (left > 0) {
                 running -= static_cast<int>(left);
-                if (drop) {
-                    for (std::size_t i = ran; i < batch.size(); ++i) {
-                        dropped.push_back(std::move(batch[i]));
-                    }
+                if (dropping.load(std::memory_order_relaxed)) {
+                    dropped.swap(rest);
                 } else {
-                    for (std::size_t i = batch.size(); i-- > ran;) {
-                        pool.at(band).push_front(std::move(batch[i]));
+                    TaskQueue& queue = pool.at(band);
+                    for (std::size_t i = 0; i < left; ++i) {
+                        special_queued.at(band) += rest.at(i).idle_ ? 1 : 0;
+                    }
+                    if (queue.empty()) {
+                        queue.swap(rest);
+                    } else {
+                        while (!rest.empty()) {
+                            queue.push_front(rest.take(rest.size() - 1));
+                        }
                     }
                     queued += left;
                     pool_queued.fetch_add(static_cast<long>(left), std::memory_order_release);
                     mark_band(band);
                 }
             }
-            batch.clear();
-            // the first task may hold groups (a batch of one); the others hold none
-            running -= static_cast<int>(ran) - 1;
+            running -= static_cast<int>(ran);
+            // the first task may hold groups; the rest hold none
             const bool idle = finish(*first_reaction);
             if (!dropped.empty() || idle) {
                 lock.unlock();
@@ -567,19 +639,16 @@ namespace kestrel {
 
         void worker_loop() {
             std::unique_lock lock(mutex);
-            std::vector<Task> batch;
-            batch.reserve(MAX_BATCH);
+            TaskQueue rest;  // this worker's share of a band, reused
             bool spun = false;
             while (true) {
                 if (auto task = pop(pool, true)) {
                     spun                   = false;
                     const std::size_t band = band_of(task->priority);
-                    const bool grouped     = !task->reaction->groups_.empty();
-                    batch.push_back(std::move(*task));
-                    if (!grouped) {
-                        take_more(band, batch);
+                    if (task->reaction->groups_.empty()) {
+                        take_more(band, rest);
                     }
-                    run_batch(lock, band, batch);
+                    run_batch(lock, band, std::move(*task), rest);
                     continue;
                 }
                 if (state == State::STOPPING &&
@@ -614,9 +683,11 @@ namespace kestrel {
             const auto end = std::chrono::steady_clock::now() + budget;
             bool found     = false;
             while (!found && std::chrono::steady_clock::now() < end) {
-                for (int i = 0; i < 64 && !found; ++i) {
+                for (int i = 0; i < 8 && !found; ++i) {
                     found = pool_queued.load(std::memory_order_acquire) > blocked;
-                    cpu_relax();
+                    for (int k = 0; k < 8; ++k) {
+                        cpu_relax();
+                    }
                 }
             }
             acquire(lock);
@@ -782,11 +853,11 @@ namespace kestrel {
                 e.stop();
             }
         }
-        while (!impl_->reactors.empty()) {
-            impl_->reactors.pop_back();
-        }
+        // tasks point at their reactions without owning them: drop every queued task (and refuse new ones, which
+        // an unbind hook might try to make) before the reactors and their reactions go
         {
             const std::lock_guard lock(impl_->mutex);
+            impl_->closed = true;
             for (auto& q : impl_->pool) {
                 q.clear();
             }
@@ -794,6 +865,9 @@ namespace kestrel {
                 q.clear();
             }
             impl_->timers.clear();
+        }
+        while (!impl_->reactors.empty()) {
+            impl_->reactors.pop_back();
         }
         extensions.clear();
         {
@@ -946,6 +1020,7 @@ namespace kestrel {
                         }
                         if (queues == &s.pool) {
                             s.pool_bands.store(0, std::memory_order_release);
+                            s.special_queued.fill(0);
                         }
                     }
                 }
@@ -1078,11 +1153,18 @@ namespace kestrel {
         }
         Impl::TypeEntry& entry = s.entry(emission.type);
         ReactionListPtr list;
+        std::shared_ptr<const void> previous;  // released outside the lock
         {
+            // a queued emit stores its value as it takes the reaction list (one lock round); an inline one stores
+            // it after its tasks ran, so they still see the previous value in the store
             const std::lock_guard lock(entry.mutex);
             list = entry.reactions;
+            if (scope != Scope::INLINE) {
+                previous     = std::move(entry.latest);
+                entry.latest = emission.data;
+            }
         }
-        // tasks see the emitted value; the store is updated after all of them were made (or ran, inline)
+        // tasks see the emitted value (bound from the emission, not the store)
         if (list) {
             if (scope == Scope::INLINE) {
                 for (const auto& r : *list) {
@@ -1099,8 +1181,11 @@ namespace kestrel {
                 }
             }
         }
-        const std::lock_guard lock(entry.mutex);
-        entry.latest = std::move(emission.data);
+        if (scope == Scope::INLINE) {
+            const std::lock_guard lock(entry.mutex);
+            previous     = std::move(entry.latest);
+            entry.latest = std::move(emission.data);
+        }
     }
 
     void PowerPlant::emit_delayed(Emission emission, Clock::time_point when) {

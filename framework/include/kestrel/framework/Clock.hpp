@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <functional>
 #include <mutex>
 #include <optional>
@@ -62,6 +64,13 @@ namespace kestrel {
         std::chrono::steady_clock::time_point base_;  ///< steady time when epoch_ was taken
         double rtf_        = 1.0;
         double paused_rtf_ = 1.0;
+        // a copy of (epoch_, base_, rtf_) that now() reads without the lock (a sequence lock: writers, who hold
+        // the mutex, make seq_ odd while they change the copy; a reader retries when it saw an odd or changed seq_)
+        void publish();
+        std::atomic<std::uint64_t> seq_{0};
+        std::atomic<rep> published_epoch_{0};
+        std::atomic<std::chrono::steady_clock::rep> published_base_{0};
+        std::atomic<double> published_rtf_{1.0};
         std::function<void()> listener_;
     };
 

@@ -200,7 +200,9 @@ namespace kestrel {
         std::uint64_t id    = 0;  ///< unique in its plant, increasing in creation order
         std::uint64_t cause = 0;  ///< id of the task that was running where this one was created (0: none)
         int priority        = priority::NORMAL;
-        std::shared_ptr<Reaction> reaction;
+        /// The reaction, not owned: reactions live as long as their reactors, which the plant destroys only after
+        /// every task (a shared pointer here cost two atomic updates of one cache line per task, on two cores).
+        Reaction* reaction = nullptr;
         Clock::time_point created;  ///< plant clock at creation
         TaskBody body;              ///< scopes, pre_run, callback, post_run (built by the reaction)
 
@@ -212,7 +214,7 @@ namespace kestrel {
             id        = other.id;
             cause     = other.cause;
             priority  = other.priority;
-            reaction  = std::move(other.reaction);
+            reaction  = std::exchange(other.reaction, nullptr);
             created   = other.created;
             body      = std::move(other.body);
             counted_  = std::exchange(other.counted_, false);
