@@ -100,7 +100,8 @@ namespace kestrel {
         TaskBody() = default;
         template <typename F>
         requires(!std::is_same_v<std::decay_t<F>, TaskBody> && std::is_invocable_v<std::decay_t<F>&, Task&>)
-            TaskBody(F&& f) {  // NOLINT(google-explicit-constructor): a callable converts like it does to std::function
+            TaskBody(F&& f) {  // NOLINT(google-explicit-constructor,bugprone-forwarding-reference-overload): like
+                               // std::function; the requires clause keeps TaskBody itself out
             using Fn = std::decay_t<F>;
             if constexpr (stored_inline<Fn>) {
                 ::new (static_cast<void*>(buffer_)) Fn(std::forward<F>(f));
@@ -151,9 +152,11 @@ namespace kestrel {
             bool is_inline;
         };
         template <typename Fn>
+        // NOLINTBEGIN(misc-redundant-expression): the three conditions differ per Fn
         static constexpr bool stored_inline =
             sizeof(Fn) <= INLINE_BYTES &&
             alignof(Fn) <= alignof(std::max_align_t) && std::is_nothrow_move_constructible_v<Fn>;
+        // NOLINTEND(misc-redundant-expression)
         template <typename Fn>
         static constexpr Ops INLINE_OPS{
             [](void* self, Task& task) { (*static_cast<Fn*>(self))(task); },
