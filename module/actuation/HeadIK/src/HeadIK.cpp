@@ -26,7 +26,12 @@ namespace kestrel::module::actuation {
     HeadIK::HeadIK(Environment environment)
         : BehaviourReactor(std::move(environment)), state_(std::make_shared<State>()) {
         auto state = state_;
-        on<Provide<HeadTask>, Needs<HeadServos>>().then("head", [this, state](const HeadTask& task) {
+        on<Provide<HeadTask>, Needs<HeadServos>>().then("head", [this, state](const HeadTask& task, RunReason reason) {
+            if (reason == RunReason::SUBTASK_DONE) {
+                // the servos reached this command: keep holding it (the same task solves to the same angles)
+                emit<Task>(std::make_unique<director::Continue>());
+                return;
+            }
             State& s = *state;
             // the camera axis along the direction; beyond the limits the solver clamps both joints
             if (task.uPCt.norm() < 1e-9) {

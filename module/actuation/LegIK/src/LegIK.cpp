@@ -41,7 +41,12 @@ namespace kestrel::module::actuation {
     LegIK::LegIK(Environment environment)
         : BehaviourReactor(std::move(environment)), state_(std::make_shared<State>()) {
         auto state = state_;
-        on<Provide<LegTask>, Needs<BodyServos>>().then("legs", [this, state](const LegTask& task) {
+        on<Provide<LegTask>, Needs<BodyServos>>().then("legs", [this, state](const LegTask& task, RunReason reason) {
+            if (reason == RunReason::SUBTASK_DONE) {
+                // the servos reached this command: keep holding it (the same task solves to the same angles)
+                emit<Task>(std::make_unique<director::Continue>());
+                return;
+            }
             State& s = *state;
             // both legs' joints for the sole targets; an unreachable target gives the closest reachable pose
             const walk::LegSolution solution = s.legs.solve(task.Htl, task.Htr, s.q);

@@ -43,6 +43,11 @@ namespace kestrel::module::actuation {
         on<Provide<PlayScript>, Needs<BodyServos>, Needs<HeadServos>, Every<100, Per<std::chrono::seconds>>>().then(
             "play", [this, state](const PlayScript& task, RunReason reason) {
                 State& s = *state;
+                if (reason == RunReason::SUBTASK_DONE && s.timeline) {
+                    // the servos reached this tick's setpoints: hold them until the next 100 Hz tick samples anew
+                    emit<Task>(std::make_unique<director::Continue>());
+                    return;
+                }
                 if (reason == RunReason::NEW_TASK || !s.timeline) {
                     // a new script starts from where the joints are now
                     std::array<std::string_view, nugus::SERVO_COUNT> names{};
