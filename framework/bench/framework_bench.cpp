@@ -107,17 +107,37 @@ namespace {
     }
     BENCHMARK(BM_InlineEmitToCallback)->Arg(1)->Arg(0);
 
+    /// a threaded plant with one worker that spins `spin_us` before sleeping and a Sink, started on its own thread
+    /// and shut down at the end of the scope
+    struct OneWorker {
+        explicit OneWorker(std::int64_t spin_us)
+            : plant(options(spin_us)), sink(plant.install<Sink>()), runner([this] { plant.start(); }) {
+            while (!plant.running()) {
+                std::this_thread::yield();
+            }
+        }
+        ~OneWorker() {
+            plant.shutdown();
+            runner.join();
+        }
+        OneWorker(const OneWorker&)            = delete;
+        OneWorker& operator=(const OneWorker&) = delete;
+        static PowerPlant::Options options(std::int64_t spin_us) {
+            PowerPlant::Options o;
+            o.threads = 1;
+            o.spin    = std::chrono::microseconds(spin_us);
+            return o;
+        }
+        PowerPlant plant;
+        Sink& sink;
+        std::thread runner;
+    };
+
     /// LOCAL emit from another thread -> callback on a one-worker threaded plant, one message in flight at a time
     void BM_QueuedEmitToCallback(benchmark::State& state) {
-        PowerPlant::Options options;
-        options.threads = 1;
-        options.spin    = std::chrono::microseconds(state.range(0));
-        PowerPlant plant(options);
-        auto& sink = plant.install<Sink>();
-        std::thread runner([&] { plant.start(); });
-        while (!plant.running()) {
-            std::this_thread::yield();
-        }
+        OneWorker running(state.range(0));
+        PowerPlant& plant = running.plant;
+        Sink& sink        = running.sink;
         std::vector<std::int64_t> samples;
         samples.reserve(1 << 20);
         std::uint64_t expected = 0;
@@ -132,8 +152,6 @@ namespace {
                 samples.push_back(sink.last_latency);
             }
         }
-        plant.shutdown();
-        runner.join();
         percentiles(state, samples);
         state.SetLabel(spin_label(state.range(0)));
     }
@@ -141,15 +159,9 @@ namespace {
 
     /// messages per second end to end: one producer thread, one worker that spins range(0) us before sleeping
     void BM_Throughput(benchmark::State& state) {
-        PowerPlant::Options options;
-        options.threads = 1;
-        options.spin    = std::chrono::microseconds(state.range(0));
-        PowerPlant plant(options);
-        auto& sink = plant.install<Sink>();
-        std::thread runner([&] { plant.start(); });
-        while (!plant.running()) {
-            std::this_thread::yield();
-        }
+        OneWorker running(state.range(0));
+        PowerPlant& plant             = running.plant;
+        Sink& sink                    = running.sink;
         constexpr std::uint64_t BATCH = 10000;
         std::uint64_t expected        = 0;
         for (auto _ : state) {
@@ -161,8 +173,6 @@ namespace {
                 std::this_thread::yield();
             }
         }
-        plant.shutdown();
-        runner.join();
         state.SetItemsProcessed(static_cast<std::int64_t>(expected));
         state.SetLabel(spin_label(state.range(0)));
     }

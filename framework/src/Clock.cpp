@@ -13,15 +13,19 @@ namespace kestrel {
         publish();
     }
 
+    Clock::time_point Clock::at(time_point epoch, std::chrono::steady_clock::time_point base, double rtf) const {
+        if (source_ == Source::SIMULATED || rtf == 0.0) {
+            return epoch;
+        }
+        const auto real = std::chrono::steady_clock::now() - base;
+        if (rtf == 1.0) {
+            return epoch + std::chrono::duration_cast<duration>(real);
+        }
+        return epoch + duration(static_cast<rep>(static_cast<double>(real.count()) * rtf));
+    }
+
     Clock::time_point Clock::now_locked() const {
-        if (source_ == Source::SIMULATED || rtf_ == 0.0) {
-            return epoch_;
-        }
-        const auto real = std::chrono::steady_clock::now() - base_;
-        if (rtf_ == 1.0) {
-            return epoch_ + std::chrono::duration_cast<duration>(real);
-        }
-        return epoch_ + duration(static_cast<rep>(static_cast<double>(real.count()) * rtf_));
+        return at(epoch_, base_, rtf_);
     }
 
     Clock::time_point Clock::now() const {
@@ -36,17 +40,9 @@ namespace kestrel {
             const std::chrono::steady_clock::time_point base(
                 std::chrono::steady_clock::duration(published_base_.load(std::memory_order_acquire)));
             const double rtf = published_rtf_.load(std::memory_order_acquire);
-            if (seq_.load(std::memory_order_relaxed) != before) {
-                continue;
+            if (seq_.load(std::memory_order_relaxed) == before) {
+                return at(epoch, base, rtf);
             }
-            if (source_ == Source::SIMULATED || rtf == 0.0) {
-                return epoch;
-            }
-            const auto real = std::chrono::steady_clock::now() - base;
-            if (rtf == 1.0) {
-                return epoch + std::chrono::duration_cast<duration>(real);
-            }
-            return epoch + duration(static_cast<rep>(static_cast<double>(real.count()) * rtf));
         }
     }
 

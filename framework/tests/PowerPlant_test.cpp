@@ -315,20 +315,13 @@ namespace {
     struct Low {};
     struct High {};
     struct Normal {};
-    class Priorities : public Reactor {
+    /// a reactor whose Go task holds its worker until `release` is set, and that records what its reactions saw
+    class GatedRecorder : public Reactor {
     public:
-        explicit Priorities(Environment env) : Reactor(std::move(env)) {
+        explicit GatedRecorder(Environment env) : Reactor(std::move(env)) {
             on<Trigger<Go>>().then([this] {
                 started = true;
                 release.get_future().wait();
-            });
-            on<Trigger<Low>, Priority::LOW>().then([this] { record("low"); });
-            on<Trigger<High>, Priority::HIGH>().then([this] { record("high"); });
-            on<Trigger<Normal>>().then([this] { record("normal"); });
-            on<Trigger<A>, Priority::LOW>().then([this](const A& a) { record("low" + std::to_string(a.value)); });
-            on<Trigger<Stop>, MainThread>().then([this] {
-                main_thread = std::this_thread::get_id();
-                main_ran    = true;
             });
         }
         void record(const std::string& what) {
@@ -341,10 +334,26 @@ namespace {
         }
         std::promise<void> release;
         std::atomic<bool> started{false};
-        std::atomic<bool> main_ran{false};
-        std::atomic<std::thread::id> main_thread{};
+
+    private:
         std::mutex mutex;
         std::vector<std::string> order;
+    };
+
+    class Priorities : public GatedRecorder {
+    public:
+        explicit Priorities(Environment env) : GatedRecorder(std::move(env)) {
+            on<Trigger<Low>, Priority::LOW>().then([this] { record("low"); });
+            on<Trigger<High>, Priority::HIGH>().then([this] { record("high"); });
+            on<Trigger<Normal>>().then([this] { record("normal"); });
+            on<Trigger<A>, Priority::LOW>().then([this](const A& a) { record("low" + std::to_string(a.value)); });
+            on<Trigger<Stop>, MainThread>().then([this] {
+                main_thread = std::this_thread::get_id();
+                main_ran    = true;
+            });
+        }
+        std::atomic<bool> main_ran{false};
+        std::atomic<std::thread::id> main_thread{};
     };
 }  // namespace
 
@@ -388,13 +397,9 @@ TEST(PowerPlant, SteppedModeOrdersByPriorityThenFifo) {
 
 namespace {
     /// the first low task emits a high one while the rest of the lows are queued behind it
-    class Overtaker : public Reactor {
+    class Overtaker : public GatedRecorder {
     public:
-        explicit Overtaker(Environment env) : Reactor(std::move(env)) {
-            on<Trigger<Go>>().then([this] {
-                started = true;
-                release.get_future().wait();
-            });
+        explicit Overtaker(Environment env) : GatedRecorder(std::move(env)) {
             on<Trigger<A>, Priority::LOW>().then([this](const A& a) {
                 record("low" + std::to_string(a.value));
                 if (a.value == 0) {
@@ -403,18 +408,6 @@ namespace {
             });
             on<Trigger<High>, Priority::HIGH>().then([this] { record("high"); });
         }
-        void record(const std::string& what) {
-            const std::lock_guard lock(mutex);
-            order.push_back(what);
-        }
-        std::vector<std::string> snapshot() {
-            const std::lock_guard lock(mutex);
-            return order;
-        }
-        std::promise<void> release;
-        std::atomic<bool> started{false};
-        std::mutex mutex;
-        std::vector<std::string> order;
     };
 }  // namespace
 

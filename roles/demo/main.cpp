@@ -13,6 +13,7 @@
 #include <string>
 
 #include "GroundTruthStandIn.hpp"
+#include "HeadIK.hpp"
 #include "Kick.hpp"
 #include "Lockstep.hpp"
 #include "Look.hpp"
@@ -227,6 +228,7 @@ namespace kestrel::demo {
         plant.install<module::actuation::Servos>();  // with the single servos
         plant.install<module::skill::Walk>();
         plant.install<module::skill::Kick>();
+        plant.install<module::actuation::HeadIK>();
         plant.install<module::skill::Look>();
         plant.install<module::strategy::WalkToBallAndKick>();
         plant.install<Demo>(goal, outcome);

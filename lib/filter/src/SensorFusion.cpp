@@ -26,13 +26,11 @@ namespace kestrel::filter {
     }
 
     Eigen::Isometry3d SensorFusion::Hwr() const {
-        // the heading of the torso's swing-twist split, defined even for a torso lying on its front or back
-        const Eigen::Isometry3d Hwt_now = Hwt();
-        Eigen::Isometry3d flat          = Eigen::Isometry3d::Identity();
-        flat.linear() =
-            Eigen::AngleAxisd(math::heading_of(Hwt_now.linear()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-        flat.translation() = Eigen::Vector3d(Hwt_now.translation().x(), Hwt_now.translation().y(), 0.0);
-        return flat;
+        // flattened from the torso's swing-twist heading, which (unlike the heading of its x axis that
+        // flatten_to_ground reads) stays defined for a torso lying on its front or back
+        Eigen::Isometry3d H = Hwt();
+        H.linear() = Eigen::AngleAxisd(math::heading_of(H.linear()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        return math::flatten_to_ground(H);
     }
 
     void SensorFusion::update(const SensorFusionInput& in) {

@@ -54,13 +54,19 @@ namespace kestrel::filter {
             EXPECT_NEAR(fusion.vTw().x(), 0.2, 0.05);
         }
 
+        /// a 100 Hz tick of a robot with both soles flat under its hips (accelerometer and gyro left at zero)
+        SensorFusionInput still_standing_input() {
+            SensorFusionInput in;
+            in.dt  = 0.01;
+            in.Htl = math::pose_from_rpy({0, 0.135, -0.44}, {0, 0, 0});
+            in.Htr = math::pose_from_rpy({0, -0.135, -0.44}, {0, 0, 0});
+            return in;
+        }
+
         TEST(SensorFusion, FreezesPositionWhenFallen) {
             SensorFusion fusion;
-            SensorFusionInput in;
-            in.dt            = 0.01;
-            in.Htl           = math::pose_from_rpy({0, 0.135, -0.44}, {0, 0, 0});
-            in.Htr           = math::pose_from_rpy({0, -0.135, -0.44}, {0, 0, 0});
-            in.accelerometer = {0, 0, 9.81};
+            SensorFusionInput in = still_standing_input();
+            in.accelerometer     = {0, 0, 9.81};
             fusion.update(in);
             // lying on the back: +g on torso x
             in.accelerometer = {9.81, 0, 0};
@@ -77,14 +83,11 @@ namespace kestrel::filter {
 
         TEST(SensorFusion, AttitudeOfATorsoLyingOnItsFrontOrBackKeepsItsAxes) {
             // a robot facing `heading` tips forward (front) or backward (back) a quarter turn and lies still; the
-            // heading must not leak into roll (z-y-x angles are singular there and flipped the torso's x axis)
+            // heading must not leak into the tilt: the axes' world z components must match the true pose
             for (const double heading : {0.0, 0.7, -2.0}) {
                 for (const double pitch : {std::numbers::pi / 2, -std::numbers::pi / 2}) {
                     SensorFusion fusion;
-                    SensorFusionInput in;
-                    in.dt                          = 0.01;
-                    in.Htl                         = math::pose_from_rpy({0, 0.135, -0.44}, {0, 0, 0});
-                    in.Htr                         = math::pose_from_rpy({0, -0.135, -0.44}, {0, 0, 0});
+                    SensorFusionInput in           = still_standing_input();
                     const Eigen::Matrix3d Rwt_true = (Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()) *
                                                       Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()))
                                                          .toRotationMatrix();
@@ -110,10 +113,7 @@ namespace kestrel::filter {
             // lying on the front tipped 0.05 rad to the side: the torso x axis is almost vertical, so its projection
             // on the ground points sideways; the ground frame must keep the fused heading (0 here) instead
             SensorFusion fusion;
-            SensorFusionInput in;
-            in.dt                          = 0.01;
-            in.Htl                         = math::pose_from_rpy({0, 0.135, -0.44}, {0, 0, 0});
-            in.Htr                         = math::pose_from_rpy({0, -0.135, -0.44}, {0, 0, 0});
+            SensorFusionInput in           = still_standing_input();
             const Eigen::Matrix3d Rwt_true = (Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX()) *
                                               Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitY()))
                                                  .toRotationMatrix();
@@ -131,12 +131,9 @@ namespace kestrel::filter {
             // stood up, then lies on its front while it still rocks (gyro never quiet): the gain-limited Mahony
             // correction would need seconds, so the held 1 g disagreement re-seeds roll and pitch
             SensorFusion fusion;
-            SensorFusionInput in;
-            in.dt            = 0.01;
-            in.Htl           = math::pose_from_rpy({0, 0.135, -0.44}, {0, 0, 0});
-            in.Htr           = math::pose_from_rpy({0, -0.135, -0.44}, {0, 0, 0});
-            in.accelerometer = {0, 0, 9.81};
-            in.quasi_static  = true;
+            SensorFusionInput in = still_standing_input();
+            in.accelerometer     = {0, 0, 9.81};
+            in.quasi_static      = true;
             fusion.update(in);
             in.quasi_static = false;
             const Eigen::Matrix3d Rwt_true =

@@ -56,6 +56,8 @@ namespace kestrel {
 
     private:
         [[nodiscard]] time_point now_locked() const;
+        /// this clock's time now, for a clock that read `epoch` at steady time `base` and runs at `rtf`
+        [[nodiscard]] time_point at(time_point epoch, std::chrono::steady_clock::time_point base, double rtf) const;
         void notify();
 
         const Source source_;

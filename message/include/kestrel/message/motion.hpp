@@ -4,6 +4,7 @@
 /// Motion tasks (Director tasks of the skill and actuation layers) and the walk's state.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,7 @@ namespace kestrel::message::motion {
     struct HeadIK {
         Eigen::Vector3d uPCt = Eigen::Vector3d::UnitX();  ///< unit direction to look along, torso frame {t}
         double gain          = 1.0;                       ///< fraction [0, 1] of the nominal position gain
+        std::optional<Eigen::Vector3d> rPTt{};            ///< (m) if set: look at this point of {t} instead
     };
 
     /// Actuation task: the body's servos (legs and arms, ServoID 0..17) at once; provided by actuation/Servos, which

@@ -33,12 +33,13 @@ namespace kestrel::module::actuation {
                 return;
             }
             State& s = *state;
-            // the camera axis along the direction; beyond the limits the solver clamps both joints
-            if (task.uPCt.norm() < 1e-9) {
+            // the camera axis through the point or along the direction; beyond the limits the solver clamps both
+            if (!task.rPTt && task.uPCt.norm() < 1e-9) {
                 log<WARN>("head IK: zero look direction; head not moved");
                 return;
             }
-            const kinematics::HeadIkResult r = s.head.look_along(task.uPCt.normalized(), s.q);
+            const kinematics::HeadIkResult r =
+                task.rPTt ? s.head.look_at(*task.rPTt, s.q) : s.head.look_along(task.uPCt.normalized(), s.q);
             if (!r.within_limits) {
                 log<DEBUG>("head IK: direction beyond the head's limits; clamped");
             }

@@ -1,25 +1,19 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <memory>
-
 #include "kestrel/director/Behaviour.hpp"
 
 namespace kestrel::module::skill {
 
-    /// Look: points the head camera at a point or along a direction (torso frame) with lib/kinematics' head IK,
-    /// clamped to the head's joint limits.
+    /// Look: points the head camera at a point or along a direction (torso frame) through actuation/HeadIK,
+    /// which clamps both joints to the head's limits.
     ///
-    /// Consumes: message::motion::Look (Provide), Needs HeadServos
-    /// Emits:    message::motion::HeadServos (task)
+    /// Consumes: message::motion::Look (Provide), Needs HeadIK
+    /// Emits:    message::motion::HeadIK (task)
     /// Config:   none
     class Look : public director::BehaviourReactor {
     public:
         explicit Look(Environment environment);
-
-    private:
-        struct State;
-        std::shared_ptr<State> state_;
     };
 
 }  // namespace kestrel::module::skill

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "HeadIK.hpp"
 #include "Lockstep.hpp"
 #include "Servos.hpp"
 #include "Simulator.hpp"
@@ -53,6 +54,7 @@ namespace kestrel::module::skill {
             plant.install<director::Director>();
             plant.install<platform::Simulator>(world, 0, nullptr);
             plant.install<actuation::Servos>();
+            plant.install<actuation::HeadIK>();
             plant.install<Look>();
             plant.install<Asker>(look);
             EXPECT_GT(pointing_error(world, rPFf), 0.3);  // the head starts straight ahead
