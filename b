@@ -15,6 +15,7 @@ PACKAGES=(
     libtinyxml2-dev                                      # URDF parsing
     libgtest-dev libgmock-dev                            # tests
     libbenchmark-dev                                     # benchmarks
+    libgoogle-perftools-dev                              # tcmalloc, the heap allocator executables link
     libmujoco-dev libqhull-dev libosmesa6-dev            # simulation (mujoco's CMake target names qhull's headers), headless rendering
     liborocos-kdl-dev liburdfdom-dev                     # independent kinematics peers for tests and benchmarks
     libpng-dev                                           # image files
@@ -160,6 +161,10 @@ cmd_bench() {
     local targets
     if [ -n "$area" ]; then
         targets="bench_$area"
+        # an area's twin on the system heap (kestrel_add_bench SYSTEM_HEAP_TWIN) runs right after it
+        if cmake --build "build/$PRESET" --target help | grep -q "^bench_${area}_system_heap:"; then
+            targets="$targets bench_${area}_system_heap"
+        fi
     else
         targets="$(cmake --build "build/$PRESET" --target help | sed -n 's/^\(bench_[A-Za-z0-9_]*\):.*/\1/p' | sort -u)"
         [ -n "$targets" ] || die "bench: no benchmarks are defined"

@@ -21,6 +21,39 @@ if(KESTREL_SANITIZE)
     add_link_options(-fsanitize=${KESTREL_SANITIZE})
 endif()
 
+# The heap allocator every Kestrel executable links. A message is allocated on the thread that emits it and freed
+# on the thread that drops the last reference, usually another core; glibc's malloc is slow at that cross-thread
+# pattern, gperftools' thread-caching malloc (tcmalloc) is not (docs/runtime.md, "Memory"). Sanitizer builds keep
+# the sanitizer's own allocator.
+set(KESTREL_ALLOCATOR "tcmalloc" CACHE STRING "Heap allocator of Kestrel's executables: tcmalloc or system")
+set_property(CACHE KESTREL_ALLOCATOR PROPERTY STRINGS tcmalloc system)
+if(NOT KESTREL_ALLOCATOR MATCHES "^(tcmalloc|system)$")
+    message(FATAL_ERROR "KESTREL_ALLOCATOR is '${KESTREL_ALLOCATOR}'; expected 'tcmalloc' or 'system'")
+endif()
+set(KESTREL_HEAP ${KESTREL_ALLOCATOR})
+if(KESTREL_SANITIZE)
+    set(KESTREL_HEAP system)
+endif()
+add_library(kestrel_heap_system INTERFACE)
+add_library(kestrel_heap_tcmalloc INTERFACE)
+if(KESTREL_HEAP STREQUAL "tcmalloc")
+    find_package(PkgConfig REQUIRED)
+    pkg_check_modules(TCMALLOC REQUIRED IMPORTED_TARGET libtcmalloc_minimal)
+    # no executable calls tcmalloc by name, so --as-needed would drop it; it replaces malloc/new by being linked
+    target_link_libraries(kestrel_heap_tcmalloc INTERFACE "-Wl,--push-state,--no-as-needed" PkgConfig::TCMALLOC
+                                                          "-Wl,--pop-state")
+endif()
+
+# kestrel_link_heap(<executable> [system]): link the build's heap allocator (or the system one)
+function(kestrel_link_heap target)
+    set(heap ${KESTREL_HEAP})
+    if(ARGC GREATER 1)  # (ARGV1 alone would read the caller's ARGV1 when not given)
+        set(heap ${ARGV1})
+    endif()
+    target_link_libraries(${target} PRIVATE kestrel_heap_${heap})
+    target_compile_definitions(${target} PRIVATE KESTREL_HEAP="${heap}")
+endfunction()
+
 # kestrel_defaults(<target>): the warning set every Kestrel target compiles with
 function(kestrel_defaults target)
     target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow=local -Wnon-virtual-dtor
@@ -51,10 +84,11 @@ function(kestrel_add_library name)
     add_library(kestrel::${name} ALIAS ${target})
 endfunction()
 
-# kestrel_add_test(<name> SOURCES ... [DEPS ...] [LABELS ...] [TIMEOUT s])
+# kestrel_add_test(<name> SOURCES ... [DEPS ...] [LABELS ...] [TIMEOUT s] [SYSTEM_HEAP])
 # One GoogleTest executable = one ctest entry. Label 'slow' keeps a test out of the default `./b test` set.
+# SYSTEM_HEAP: the test does not link the build's heap allocator (for a test that replaces malloc itself).
 function(kestrel_add_test name)
-    cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
+    cmake_parse_arguments(ARG "SYSTEM_HEAP" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
     set(target test_${name})
     add_executable(${target} ${ARG_SOURCES})
     target_link_libraries(${target} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main)
@@ -62,6 +96,11 @@ function(kestrel_add_test name)
                                                  KESTREL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
     kestrel_defaults(${target})
+    if(ARG_SYSTEM_HEAP)
+        kestrel_link_heap(${target} system)
+    else()
+        kestrel_link_heap(${target})
+    endif()
     add_test(NAME ${name} COMMAND ${target} --gtest_color=no)
     if(NOT ARG_LABELS)
         set(ARG_LABELS unit)
@@ -73,17 +112,29 @@ function(kestrel_add_test name)
                                             WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endfunction()
 
-# kestrel_add_bench(<area> SOURCES ... [DEPS ...]) -> build/<preset>/bench/bench_<area>, run by `./b bench <area>`
+# kestrel_add_bench(<area> SOURCES ... [DEPS ...] [SYSTEM_HEAP_TWIN]) -> build/<preset>/bench/bench_<area>, run by
+# `./b bench <area>`. SYSTEM_HEAP_TWIN also builds bench_<area>_system_heap, the same benchmarks on glibc's malloc,
+# which `./b bench <area>` runs next to it (only when the build's heap is not already the system one).
 function(kestrel_add_bench area)
-    cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
-    set(target bench_${area})
-    add_executable(${target} ${ARG_SOURCES})
-    target_link_libraries(${target} PRIVATE ${ARG_DEPS} benchmark::benchmark)
-    target_compile_definitions(${target} PRIVATE KESTREL_SHARED_DIR="${KESTREL_SHARED_DIR}"
-                                                 KESTREL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-    set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
-    kestrel_defaults(${target})
-    set_property(GLOBAL APPEND PROPERTY KESTREL_BENCHES ${target})
+    cmake_parse_arguments(ARG "SYSTEM_HEAP_TWIN" "" "SOURCES;DEPS" ${ARGN})
+    set(heaps ${KESTREL_HEAP})
+    if(ARG_SYSTEM_HEAP_TWIN AND NOT KESTREL_HEAP STREQUAL "system")
+        list(APPEND heaps system)
+    endif()
+    foreach(heap ${heaps})
+        set(target bench_${area})
+        if(NOT heap STREQUAL KESTREL_HEAP)
+            set(target bench_${area}_${heap}_heap)
+        endif()
+        add_executable(${target} ${ARG_SOURCES})
+        target_link_libraries(${target} PRIVATE ${ARG_DEPS} benchmark::benchmark)
+        target_compile_definitions(${target} PRIVATE KESTREL_SHARED_DIR="${KESTREL_SHARED_DIR}"
+                                                     KESTREL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+        set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+        kestrel_defaults(${target})
+        kestrel_link_heap(${target} ${heap})
+        set_property(GLOBAL APPEND PROPERTY KESTREL_BENCHES ${target})
+    endforeach()
 endfunction()
 
 # kestrel_add_role(<role> SOURCES ... [DEPS ...]) -> build/<preset>/bin/<role>, run by `./b run <role>`
@@ -95,6 +146,7 @@ function(kestrel_add_role role)
     target_compile_definitions(${target} PRIVATE KESTREL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     set_target_properties(${target} PROPERTIES OUTPUT_NAME ${role} RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
     kestrel_defaults(${target})
+    kestrel_link_heap(${target})
 endfunction()
 
 # kestrel_add_tool(<name> SOURCES ... [DEPS ...]) -> build/<preset>/bin/<name>
@@ -104,4 +156,5 @@ function(kestrel_add_tool name)
     target_link_libraries(${name} PRIVATE ${ARG_DEPS})
     set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
     kestrel_defaults(${name})
+    kestrel_link_heap(${name})
 endfunction()

@@ -1,18 +1,24 @@
 // SPDX-License-Identifier: MIT
 // Runtime benchmarks: emit->callback latency (inline and queued), throughput on one worker, zero-copy hand-off of a
 // 6 MB image, and the cost of a With<> lookup. NUClear is not packaged for Debian, so its figures (from the issue)
-// are quoted in docs/benchmarks.md rather than measured here.
+// are quoted in docs/benchmarks.md rather than measured here; the peer measured in the same run is a bare
+// mutex-guarded queue passing the same messages, the floor any runtime sits on, and the ratio is printed at the
+// end. `./b bench framework` runs this program twice: on the build's heap (tcmalloc) and on glibc's malloc.
 #include <algorithm>
 #include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
+#include <map>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 
+#include "kestrel/framework/Heap.hpp"
 #include "kestrel/framework/Reactor.hpp"
 
 using namespace kestrel;
@@ -84,6 +90,37 @@ namespace {
         }
         return label;
     }
+
+    /// the machine's state, for reading the cross-core figures below: the one-way time for a cache line written on
+    /// one core to be seen on the other (two threads pass a counter back and forth). On the reference VM it moves
+    /// between about 70 and 210 ns from hour to hour, and every cross-core figure moves with it
+    void BM_CoreToCoreLine(benchmark::State& state) {
+        alignas(64) std::atomic<std::int64_t> turn{0};
+        std::atomic<bool> stop{false};
+        std::thread echo([&] {
+            std::int64_t next = 1;
+            while (!stop.load(std::memory_order_relaxed)) {
+                if (turn.load(std::memory_order_acquire) == next) {
+                    turn.store(next + 1, std::memory_order_release);
+                    next += 2;
+                }
+            }
+        });
+        std::int64_t mine = 0;
+        const auto t0     = steady_ns();
+        for (auto _ : state) {
+            turn.store(mine + 1, std::memory_order_release);
+            mine += 2;
+            while (turn.load(std::memory_order_acquire) != mine) {
+            }
+        }
+        const auto t1 = steady_ns();
+        stop.store(true, std::memory_order_relaxed);
+        echo.join();
+        state.counters["one_way_ns"] = static_cast<double>(t1 - t0) / (2.0 * static_cast<double>(state.iterations()));
+        state.SetLabel("machine state: cache line, core to core");
+    }
+    BENCHMARK(BM_CoreToCoreLine)->UseRealTime();
 
     /// inline emit -> callback on the same thread; per-emit latency percentiles
     void BM_InlineEmitToCallback(benchmark::State& state) {
@@ -178,6 +215,53 @@ namespace {
     }
     BENCHMARK(BM_Throughput)->Arg(20)->Arg(0)->UseRealTime()->Unit(benchmark::kMillisecond);
 
+    /// the peer of BM_Throughput: the same messages (a unique_ptr made shared, the latest one kept as the store
+    /// keeps it, freed on the consumer's thread) passed through a mutex-guarded vector that one consumer thread
+    /// swaps out and runs; no reactions, priorities, statistics or sleeping, so it is the floor under any runtime
+    void BM_BareQueue(benchmark::State& state) {
+        std::mutex mutex;
+        std::vector<std::shared_ptr<const Msg64>> queue;
+        std::atomic<bool> stop{false};
+        std::atomic<std::uint64_t> received{0};
+        std::thread consumer([&] {
+            std::vector<std::shared_ptr<const Msg64>> taken;
+            while (!stop.load(std::memory_order_relaxed)) {
+                {
+                    const std::lock_guard lock(mutex);
+                    taken.swap(queue);
+                }
+                for (const auto& m : taken) {
+                    benchmark::DoNotOptimize(m->payload[0]);
+                    received.fetch_add(1, std::memory_order_release);
+                }
+                if (taken.empty()) {
+                    std::this_thread::yield();
+                }
+                taken.clear();
+            }
+        });
+        constexpr std::uint64_t BATCH = 10000;
+        std::uint64_t expected        = 0;
+        std::shared_ptr<const Msg64> latest;
+        for (auto _ : state) {
+            for (std::uint64_t i = 0; i < BATCH; ++i) {
+                std::shared_ptr<const Msg64> m(std::make_unique<Msg64>());
+                latest = m;
+                const std::lock_guard lock(mutex);
+                queue.push_back(std::move(m));
+            }
+            expected += BATCH;
+            while (received.load(std::memory_order_acquire) != expected) {
+                std::this_thread::yield();
+            }
+        }
+        stop.store(true, std::memory_order_relaxed);
+        consumer.join();
+        state.SetItemsProcessed(static_cast<std::int64_t>(expected));
+        state.SetLabel("peer: mutex + vector, one consumer");
+    }
+    BENCHMARK(BM_BareQueue)->UseRealTime()->Unit(benchmark::kMillisecond);
+
     /// hand-off of an image of range(0) bytes, inline emit -> callback: time must not depend on size (the image is
     /// shared, never copied). Manual timing of the emit alone: images are made and freed outside it.
     void BM_ImageHandOff(benchmark::State& state) {
@@ -231,6 +315,46 @@ namespace {
     }
     BENCHMARK(BM_WithLookup)->Arg(0)->Arg(1);
 
+    /// console output as usual, plus each benchmark's messages per second for the ratio printed at the end
+    class RatioReporter : public benchmark::ConsoleReporter {
+    public:
+        void ReportRuns(const std::vector<Run>& runs) override {
+            ConsoleReporter::ReportRuns(runs);
+            for (const auto& r : runs) {
+                const auto rate = r.counters.find("items_per_second");
+                if (rate != r.counters.end() && r.run_type == Run::RT_Iteration) {
+                    per_second[r.benchmark_name()] = rate->second.value;
+                }
+            }
+        }
+        std::map<std::string, double> per_second;
+    };
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+    benchmark::AddCustomContext("heap", std::string(heap_allocator()));
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
+        return 1;
+    }
+    RatioReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    benchmark::Shutdown();
+    const auto peer = reporter.per_second.find("BM_BareQueue/real_time");
+    if (peer == reporter.per_second.end() || peer->second <= 0.0) {
+        return 0;
+    }
+    std::printf("\nend-to-end throughput against the bare queue (%s heap; < 1: the runtime is slower)\n",
+                std::string(heap_allocator()).c_str());
+    for (const auto& [name, rate] : reporter.per_second) {
+        if (name.starts_with("BM_Throughput/")) {
+            std::printf("  %-26s / BM_BareQueue = %.3f  (%.3f M/s against %.3f M/s)\n",
+                        name.c_str(),
+                        rate / peer->second,
+                        rate / 1e6,
+                        peer->second / 1e6);
+        }
+    }
+    return 0;
+}

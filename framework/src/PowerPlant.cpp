@@ -3,15 +3,22 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <condition_variable>
+#include <cstdint>
 #include <cstdlib>
 #include <exception>
+#include <limits>
 #include <map>
 #include <optional>
 #include <shared_mutex>
+#include <thread>
 #include <unordered_map>
 
 #include <cxxabi.h>
+#include <linux/futex.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 #include "kestrel/framework/Reactor.hpp"
 
@@ -76,21 +83,81 @@ namespace kestrel {
 #endif
         }
 
-        /// take a briefly-held lock by spinning on try_lock first: a futex sleep and wake-up costs far more than
-        /// the few hundred nanoseconds the other side holds the scheduler lock
-        void acquire(std::unique_lock<std::mutex>& lock) {
-            // each try is an atomic write to the lock's cache line: try rarely, or the spinner keeps taking the line
-            // from the thread that holds the lock and slows its unlock
-            for (int i = 0; i < 32; ++i) {
-                if (lock.try_lock()) {
-                    return;
-                }
-                for (int k = 0; k < 8; ++k) {
-                    cpu_relax();
+        /// The lock of the scheduler and of each type's store entry: a test-and-set lock whose unlock is a plain
+        /// release store.
+        ///
+        /// std::mutex unlocks with a locked instruction, and a locked instruction waits until every earlier store
+        /// is done. On the emit path those stores are the task just written into a queue slot, whose cache line the
+        /// worker's core holds, so every emit stalled for a cross-core round trip at unlock. A plain store does not
+        /// wait. Waiters spin a little, then yield their core: the lock is held only for short queue updates, never
+        /// across a callback or a sleep (threads sleep in WakeSignal; the timer thread's timed waits go through a
+        /// condition_variable_any).
+        class BriefLock {
+        public:
+            void lock() {
+                for (int tries = 0; !try_lock(); ++tries) {
+                    if (tries < 32) {
+                        // each try is a load: only a free-looking lock is written to, so spinning does not keep
+                        // taking the line from the thread that holds the lock
+                        for (int k = 0; k < 8; ++k) {
+                            cpu_relax();
+                        }
+                    } else {
+                        std::this_thread::yield();
+                    }
                 }
             }
-            lock.lock();
-        }
+            bool try_lock() {
+                return !locked_.load(std::memory_order_relaxed) && !locked_.exchange(true, std::memory_order_acquire);
+            }
+            void unlock() { locked_.store(false, std::memory_order_release); }
+
+        private:
+            std::atomic<bool> locked_{false};
+        };
+        using SchedulerGuard = std::unique_lock<BriefLock>;
+
+        /// Where workers and the main thread sleep until the scheduler has news: a Linux futex on a counter that
+        /// every notify bumps. wait() registers, reads the counter with the lock held, releases the lock and sleeps
+        /// only while the counter still has that value, so a notify that comes after the read, even before the
+        /// sleep, is not lost. A notify makes a system call only while a thread is registered.
+        ///
+        /// Measured against the alternatives (docs/runtime.md, "Locks and sleeping"): a condition_variable_any on
+        /// BriefLock adds its own mutex on both sides (a sleeping worker took 4-12 us to start a task instead of
+        /// 1.6-1.8 us); std::atomic::wait yields the core four times before it sleeps, and with `spin = 0` on the
+        /// system heap that cost a third of the throughput. Spinning before sleeping is the `spin` option's job.
+        class WakeSignal {
+        public:
+            /// `lock` held on entry and on return; may return without a notify (callers re-check their condition)
+            void wait(SchedulerGuard& lock) {
+                waiters_.fetch_add(1, std::memory_order_seq_cst);
+                const std::uint32_t seen = count_.load(std::memory_order_seq_cst);
+                lock.unlock();
+                futex(FUTEX_WAIT_PRIVATE, seen);
+                waiters_.fetch_sub(1, std::memory_order_relaxed);
+                lock.lock();
+            }
+            void notify_one() { notify(1); }
+            void notify_all() { notify(std::numeric_limits<int>::max()); }
+
+        private:
+            void notify(int threads) {
+                // seq_cst on both sides: either the waiter reads the new count and does not sleep, or this reads
+                // its registration and wakes it
+                count_.fetch_add(1, std::memory_order_seq_cst);
+                if (waiters_.load(std::memory_order_seq_cst) > 0) {
+                    futex(FUTEX_WAKE_PRIVATE, static_cast<std::uint32_t>(threads));
+                }
+            }
+            void futex(int op, std::uint32_t value) {
+                // the futex word is the atomic's own storage (a lock-free std::atomic<std::uint32_t> is the word)
+                syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&count_), op, value, nullptr, nullptr, 0);
+            }
+            static_assert(std::atomic<std::uint32_t>::is_always_lock_free &&
+                          sizeof(std::atomic<std::uint32_t>) == sizeof(std::uint32_t));
+            std::atomic<std::uint32_t> count_{0};
+            std::atomic<int> waiters_{0};  ///< threads inside wait()
+        };
 
         /// FIFO of tasks kept by value in one growing ring (no allocation per task once warm); tasks whose groups
         /// are full wait in place, so one may be taken from the middle
@@ -173,7 +240,7 @@ namespace kestrel {
         explicit Impl(PowerPlant& plant) : plant(plant) {}
 
         struct TypeEntry {
-            mutable std::mutex mutex;
+            mutable BriefLock mutex;  ///< (one per emit: a std::mutex's locked unlock would wait for the emit's stores)
             std::shared_ptr<const void> latest;
             ReactionListPtr reactions;
         };
@@ -210,19 +277,25 @@ namespace kestrel {
 
         // scheduler: everything below is guarded by `mutex`. What every enqueue and every batch touch shares the
         // mutex's cache line, so a producer and a worker on two cores pass one line per hand-off, not five
-        alignas(64) std::mutex mutex;
+        alignas(64) BriefLock mutex;
         std::size_t queued = 0;
-        std::atomic<long> pool_queued{0};  ///< readable without the lock, for spinning workers (may lag the queue)
-        int sleepers = 0;
+        /// pool tasks queued, written only under the lock (plain stores, no locked instruction) and readable without
+        /// it by spinning workers
+        std::atomic<long> pool_queued{0};
+        void add_pool_queued(long n) {
+            pool_queued.store(pool_queued.load(std::memory_order_relaxed) + n, std::memory_order_release);
+        }
+        int sleepers = 0;  ///< workers in work_cv.wait()
+        int waking   = 0;  ///< of those, how many a notify is already waking (each enqueue wakes at most one more)
         std::atomic<unsigned> pool_bands{0};  ///< bit b: pool band b is not empty (written under the lock)
         alignas(64) std::array<TaskQueue, BANDS> pool;
         /// queued pool tasks per band that a whole-band take must not carry off: grouped ones and Idle ones
         std::array<std::size_t, BANDS> special_queued{};
         std::array<TaskQueue, BANDS> main;
-        std::condition_variable work_cv;
-        std::condition_variable main_cv;
-        std::condition_variable timer_cv;
-        std::atomic<bool> dropping{false};  ///< a forced shutdown began: batched tasks not yet run are dropped
+        WakeSignal work_cv;
+        WakeSignal main_cv;
+        std::condition_variable_any timer_cv;  ///< the timer thread's (it needs timed waits)
+        std::atomic<bool> dropping{false};     ///< a forced shutdown began: batched tasks not yet run are dropped
         std::unordered_map<TypeKey, int> groups_held;
         int running          = 0;
         int pending_delays   = 0;
@@ -341,12 +414,10 @@ namespace kestrel {
         /// queue a task; refused (false) once shutdown began, except Shutdown's own tasks
         bool enqueue(Task&& task) {
             Task refused;  // destroyed (with its data) after the lock is free
-            bool to_pool     = false;
             bool wake_main   = false;
             bool wake_worker = false;
             {
-                std::unique_lock lock(mutex, std::defer_lock);
-                acquire(lock);
+                const std::lock_guard lock(mutex);
                 if (closed || ((state == State::STOPPING || state == State::STOPPED) && !task.shutdown_)) {
                     refused = std::move(task);
                 } else {
@@ -360,15 +431,17 @@ namespace kestrel {
                         special_queued.at(band) += special ? 1 : 0;
                     }
                     ++queued;
-                    to_pool     = !on_main;
-                    wake_main   = on_main;
-                    wake_worker = !on_main && sleepers > 0;
+                    if (!on_main) {
+                        add_pool_queued(1);
+                    }
+                    wake_main = on_main;
+                    // one notify per sleeping worker: a worker still on its way to sleep (std::atomic::wait
+                    // spins first) would otherwise cost every emit a futex system call
+                    wake_worker = !on_main && sleepers > waking;
+                    waking += wake_worker ? 1 : 0;
                 }
             }
-            // announced and notified only after the lock is free, so the woken thread does not block on it
-            if (to_pool) {
-                pool_queued.fetch_add(1, std::memory_order_release);
-            }
+            // notified only after the lock is free, so the woken thread does not block on it
             if (wake_main) {
                 main_cv.notify_one();
             } else if (wake_worker) {
@@ -418,8 +491,7 @@ namespace kestrel {
                 run_task(task);
                 return;
             }
-            std::unique_lock lock(mutex, std::defer_lock);
-            acquire(lock);
+            std::unique_lock lock(mutex);
             if (!groups_free(task)) {
                 lock.unlock();
                 task.shutdown_ = true;  // inline emits are guaranteed during shutdown: this one is only deferred
@@ -432,7 +504,7 @@ namespace kestrel {
             }
             lock.unlock();
             run_task(task);
-            acquire(lock);
+            lock.lock();
             const bool idle = finish(r);
             lock.unlock();
             if (idle) {
@@ -483,7 +555,7 @@ namespace kestrel {
                     }
                     --queued;
                     if (from_pool) {
-                        pool_queued.fetch_sub(1, std::memory_order_release);
+                        add_pool_queued(-1);
                     }
                     ++running;
                     for (const auto& [key, concurrency] : task->reaction->groups_) {
@@ -582,13 +654,13 @@ namespace kestrel {
             const std::size_t more = rest.size();
             queued -= more;
             running += static_cast<int>(more);
-            pool_queued.fetch_sub(static_cast<long>(more), std::memory_order_release);
+            add_pool_queued(-static_cast<long>(more));
         }
 
         /// run `first` and then `rest` outside the lock (held on entry and on return). A higher-priority task that
         /// arrives in the meantime gets the rest handed back to the front of its band, so priorities hold as if the
         /// tasks had been taken one at a time; a forced shutdown drops what has not run.
-        void run_batch(std::unique_lock<std::mutex>& lock, std::size_t band, Task first, TaskQueue& rest) {
+        void run_batch(SchedulerGuard& lock, std::size_t band, Task first, TaskQueue& rest) {
             lock.unlock();
             Reaction* const first_reaction = first.reaction;
             run_task(first);
@@ -600,7 +672,7 @@ namespace kestrel {
                 ++ran;
             }
             TaskQueue dropped;
-            acquire(lock);
+            lock.lock();
             // hand back (or drop) what did not run, keeping its order at the front of the band
             const std::size_t left = rest.size();
             if (left > 0) {
@@ -620,7 +692,7 @@ namespace kestrel {
                         }
                     }
                     queued += left;
-                    pool_queued.fetch_add(static_cast<long>(left), std::memory_order_release);
+                    add_pool_queued(static_cast<long>(left));
                     mark_band(band);
                 }
             }
@@ -633,7 +705,7 @@ namespace kestrel {
                 if (idle) {
                     fire_idle();
                 }
-                acquire(lock);
+                lock.lock();
             }
         }
 
@@ -666,12 +738,13 @@ namespace kestrel {
                 ++sleepers;
                 work_cv.wait(lock);
                 --sleepers;
+                waking = std::max(0, waking - 1);
             }
         }
 
         /// lock held on entry and exit; false when spinning is off (nothing was released), else true once work
         /// appeared or the budget ran out: the caller must look at the queue again either way
-        bool spin_for_work(std::unique_lock<std::mutex>& lock) {
+        bool spin_for_work(SchedulerGuard& lock) {
             const auto budget = plant.options_.spin;
             if (budget.count() <= 0 || state != State::RUNNING) {
                 return false;
@@ -690,13 +763,13 @@ namespace kestrel {
                     }
                 }
             }
-            acquire(lock);
+            lock.lock();
             return true;
         }
 
         /// runs a popped task outside the lock, books it finished, and fires Idle reactions if that made the plant
         /// idle; `lock` is held on entry and on return
-        void run_popped(std::unique_lock<std::mutex>& lock, Task task) {
+        void run_popped(SchedulerGuard& lock, Task task) {
             lock.unlock();
             run_task(task);
             lock.lock();
@@ -1013,7 +1086,7 @@ namespace kestrel {
                     for (auto& q : *queues) {
                         s.queued -= q.size();
                         if (queues == &s.pool) {
-                            s.pool_queued.fetch_sub(static_cast<long>(q.size()), std::memory_order_release);
+                            s.add_pool_queued(-static_cast<long>(q.size()));
                         }
                         while (!q.empty()) {
                             dropped.push_back(q.take(0));

@@ -27,7 +27,8 @@ kestrel_add_test(kinematics_leg_ik SOURCES tests/LegIk_test.cpp DEPS ${KIN_TEST_
 kestrel_add_test(kinematics_head_ik SOURCES tests/HeadIk_test.cpp DEPS ${KIN_TEST_DEPS})
 kestrel_add_test(kinematics_sin_cos SOURCES tests/SinCos_test.cpp DEPS ${KIN_TEST_DEPS})
 kestrel_add_test(kinematics_servo_map SOURCES tests/ServoMap_test.cpp DEPS ${KIN_TEST_DEPS})
-kestrel_add_test(kinematics_no_allocation SOURCES tests/NoAllocation_test.cpp DEPS ${KIN_TEST_DEPS})
+# it replaces malloc itself, so it runs on the system heap (tcmalloc's operator new would bypass its count)
+kestrel_add_test(kinematics_no_allocation SOURCES tests/NoAllocation_test.cpp DEPS ${KIN_TEST_DEPS} SYSTEM_HEAP)
 kestrel_add_test(kinematics_vs_mujoco SOURCES tests/MujocoModel_test.cpp DEPS ${KIN_TEST_DEPS} kestrel_kinematics_peers)
 kestrel_add_test(kinematics_vs_kdl SOURCES tests/KdlModel_test.cpp DEPS ${KIN_TEST_DEPS} kestrel_kinematics_peers)
 
