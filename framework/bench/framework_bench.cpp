@@ -215,6 +215,36 @@ namespace {
     }
     BENCHMARK(BM_Throughput)->Arg(20)->Arg(0)->UseRealTime()->Unit(benchmark::kMillisecond);
 
+    /// the single-thread share of BM_Throughput: on a stepped plant, emit 10,000 queued messages (timed as
+    /// emit_ns per message), then run them on the same thread (run_ns per message); no core-to-core traffic
+    void BM_SteppedEmitThenRun(benchmark::State& state) {
+        PowerPlant plant(PowerPlant::stepped());
+        auto& sink = plant.install<Sink>();
+        plant.start();
+        constexpr int BATCH  = 10000;
+        std::int64_t emit_ns = 0, run_ns = 0;
+        for (auto _ : state) {
+            const auto t0 = steady_ns();
+            for (int i = 0; i < BATCH; ++i) {
+                plant.emit(std::make_unique<Msg64>());
+            }
+            const auto t1 = steady_ns();
+            plant.run_until_idle();
+            const auto t2 = steady_ns();
+            emit_ns += t1 - t0;
+            run_ns += t2 - t1;
+        }
+        if (sink.received.load() != static_cast<std::uint64_t>(state.iterations()) * BATCH) {
+            state.SkipWithError("not every message ran");
+        }
+        const auto messages       = static_cast<double>(state.iterations()) * BATCH;
+        state.counters["emit_ns"] = static_cast<double>(emit_ns) / messages;
+        state.counters["run_ns"]  = static_cast<double>(run_ns) / messages;
+        state.SetItemsProcessed(static_cast<std::int64_t>(messages));
+        state.SetLabel("stepped plant, one thread");
+    }
+    BENCHMARK(BM_SteppedEmitThenRun)->Unit(benchmark::kMillisecond);
+
     /// the peer of BM_Throughput: the same messages (a unique_ptr made shared, the latest one kept as the store
     /// keeps it, freed on the consumer's thread) passed through a mutex-guarded vector that one consumer thread
     /// swaps out and runs; no reactions, priorities, statistics or sleeping, so it is the floor under any runtime
@@ -321,9 +351,11 @@ namespace {
         void ReportRuns(const std::vector<Run>& runs) override {
             ConsoleReporter::ReportRuns(runs);
             for (const auto& r : runs) {
-                const auto rate = r.counters.find("items_per_second");
-                if (rate != r.counters.end() && r.run_type == Run::RT_Iteration) {
-                    per_second[r.benchmark_name()] = rate->second.value;
+                // single runs, or the median of repetitions (--benchmark_repetitions)
+                const bool usable = r.run_type == Run::RT_Iteration || r.aggregate_name == "median";
+                const auto rate   = r.counters.find("items_per_second");
+                if (usable && rate != r.counters.end()) {
+                    per_second[r.run_name.str()] = rate->second.value;
                 }
             }
         }
