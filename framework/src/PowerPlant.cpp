@@ -122,10 +122,11 @@ namespace kestrel {
         /// only while the counter still has that value, so a notify that comes after the read, even before the
         /// sleep, is not lost. A notify makes a system call only while a thread is registered.
         ///
-        /// Measured against the alternatives (docs/runtime.md, "Locks and sleeping"): a condition_variable_any on
+        /// Against the alternatives (docs/runtime.md, "Memory, locks and sleeping"): a condition_variable_any on
         /// BriefLock adds its own mutex on both sides (a sleeping worker took 4-12 us to start a task instead of
-        /// 1.6-1.8 us); std::atomic::wait yields the core four times before it sleeps, and with `spin = 0` on the
-        /// system heap that cost a third of the throughput. Spinning before sleeping is the `spin` option's job.
+        /// 1.6-1.8 us); std::atomic::wait spins and yields the core four times before it sleeps, so `spin = 0` would
+        /// not mean "sleep at once", and its notify makes the system call for a thread that is still spinning.
+        /// Spinning before sleeping is the `spin` option's job alone.
         class WakeSignal {
         public:
             /// `lock` held on entry and on return; may return without a notify (callers re-check their condition)
@@ -435,8 +436,8 @@ namespace kestrel {
                         add_pool_queued(1);
                     }
                     wake_main = on_main;
-                    // one notify per sleeping worker: a worker still on its way to sleep (std::atomic::wait
-                    // spins first) would otherwise cost every emit a futex system call
+                    // one notify per sleeping worker: without the count, every emit made while a woken worker
+                    // is on its way back to the lock would make a futex system call
                     wake_worker = !on_main && sleepers > waking;
                     waking += wake_worker ? 1 : 0;
                 }
