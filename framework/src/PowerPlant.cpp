@@ -183,10 +183,14 @@ namespace kestrel {
                 at(0) = std::move(task);
                 ++size_;
             }
-            /// remove element i, keeping the order of the rest
+            /// remove element i, keeping the order of the rest: the shorter side moves up by one (a task taken
+            /// from behind a few group-blocked ones costs a few moves, not a move of the whole queue)
             Task take(std::size_t i) {
                 Task out = std::move(at(i));
-                if (i == 0) {
+                if (2 * i < size_) {
+                    for (std::size_t j = i; j > 0; --j) {
+                        at(j) = std::move(at(j - 1));
+                    }
                     head_ = (head_ + 1) & (slots_.size() - 1);
                 } else {
                     for (std::size_t j = i; j + 1 < size_; ++j) {
@@ -540,8 +544,12 @@ namespace kestrel {
         std::optional<Task> pop(std::array<TaskQueue, BANDS>& queues, bool use_groups) {
             const bool from_pool = &queues == &pool;
             for (auto& queue : queues) {
+                const Reaction* blocked = nullptr;  // tasks of one reaction share its groups: looked up once
                 for (std::size_t i = 0; i < queue.size(); ++i) {
-                    if (use_groups && !groups_free(queue.at(i))) {
+                    const Task& candidate = queue.at(i);
+                    if (use_groups && !candidate.reaction->groups_.empty() &&
+                        (candidate.reaction == blocked || !groups_free(candidate))) {
+                        blocked = candidate.reaction;
                         continue;
                     }
                     std::optional<Task> task(queue.take(i));

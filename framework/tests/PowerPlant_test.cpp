@@ -922,3 +922,74 @@ TEST(PowerPlant, TwoSteppedRunsProduceIdenticalEventLogs) {
     EXPECT_EQ(h1, h2);
     EXPECT_EQ(first, second);
 }
+
+// ---- many producers on few cores: the scheduler's locks and wake-ups under contention ----------------------------
+
+namespace {
+    struct Numbered {
+        int producer = 0;
+        int sequence = 0;
+    };
+    struct InOrder {};
+    /// counts every message, and checks on a Sync reaction (one task at a time, FIFO) that each producer's
+    /// messages arrive in the order it emitted them
+    class Tally : public Reactor {
+    public:
+        explicit Tally(Environment env, int producers) : Reactor(std::move(env)), next(producers, 0) {
+            on<Trigger<Numbered>>().then([this](const Numbered&) { counted.fetch_add(1); });
+            on<Trigger<Numbered>, Sync<InOrder>>().then([this](const Numbered& m) {
+                // Sync: never two at once, so plain data is safe here
+                if (m.sequence != next[static_cast<std::size_t>(m.producer)]) {
+                    ++out_of_order;
+                }
+                next[static_cast<std::size_t>(m.producer)] = m.sequence + 1;
+                ordered.fetch_add(1);
+            });
+        }
+        std::atomic<long> counted{0};
+        std::atomic<long> ordered{0};
+        std::vector<int> next;
+        int out_of_order = 0;
+    };
+}  // namespace
+
+TEST(PowerPlant, ManyProducersOnFewCoresDeliverEveryMessageInOrder) {
+    // three times as many emitting threads as this machine's cores, with workers that sleep at once: the locks'
+    // yield path and every sleep and wake-up are taken many times. The producers keep the backlog under BACKLOG
+    // messages: a task taken from behind group-blocked ones costs a scan of them (docs/runtime.md), and an
+    // unbounded backlog of Sync tasks would make this test measure that instead
+    constexpr int PRODUCERS = 6;
+    constexpr int EACH      = 20000;
+    constexpr long BACKLOG  = 1000;
+    std::atomic<long> emitted{0};
+    PowerPlant::Options options = threaded(2);
+    options.spin                = 0us;
+    PowerPlant plant(options);
+    auto& tally = plant.install<Tally>(PRODUCERS);
+    Running running(plant);
+    ASSERT_TRUE(eventually([&] { return plant.running(); }));
+    std::vector<std::thread> producers;
+    for (int p = 0; p < PRODUCERS; ++p) {
+        producers.emplace_back([&plant, &tally, &emitted, p] {
+            for (int i = 0; i < EACH; ++i) {
+                plant.emit(std::make_unique<Numbered>(Numbered{p, i}));
+                emitted.fetch_add(1);
+                while (emitted.load() - tally.ordered.load() > BACKLOG) {
+                    std::this_thread::yield();  // the workers run dry and fall asleep now and then
+                }
+            }
+        });
+    }
+    for (auto& t : producers) {
+        t.join();
+    }
+    constexpr long TOTAL = static_cast<long>(PRODUCERS) * EACH;
+    ASSERT_TRUE(eventually([&] { return tally.counted.load() == TOTAL && tally.ordered.load() == TOTAL; }, 60s))
+        << "counted " << tally.counted.load() << ", ordered " << tally.ordered.load() << " of " << TOTAL;
+    running.stop();
+    EXPECT_EQ(tally.counted.load(), TOTAL);
+    EXPECT_EQ(tally.out_of_order, 0);
+    for (int p = 0; p < PRODUCERS; ++p) {
+        EXPECT_EQ(tally.next[static_cast<std::size_t>(p)], EACH) << "producer " << p;
+    }
+}
