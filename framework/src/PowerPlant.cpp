@@ -226,6 +226,26 @@ namespace kestrel {
             std::size_t size_ = 0;
         };
 
+        /// Group-blocked tasks that pop() stepped over at the front of a band, one FIFO per reaction (the tasks of a
+        /// reaction share its groups). All of them are older than whatever is still in the band's queue, so the
+        /// oldest one whose groups are free is the band's next task, and no task is taken from inside a queue: a
+        /// backlog of blocked tasks costs nothing per take (it used to be stepped over, and moved, on every take)
+        struct Parked {
+            std::vector<std::pair<const Reaction*, TaskQueue>> by_reaction;  // one entry per grouped reaction
+            std::size_t size = 0;
+
+            void push(Task&& task) {
+                auto it = std::find_if(
+                    by_reaction.begin(), by_reaction.end(), [&](const auto& e) { return e.first == task.reaction; });
+                if (it == by_reaction.end()) {
+                    by_reaction.emplace_back(task.reaction, TaskQueue{});
+                    it = std::prev(by_reaction.end());
+                }
+                it->second.push_back(std::move(task));
+                ++size;
+            }
+        };
+
         thread_local Task* current_task    = nullptr;
         thread_local int exception_logging = 0;
     }  // namespace
@@ -297,6 +317,8 @@ namespace kestrel {
         /// queued pool tasks per band that a whole-band take must not carry off: grouped ones and Idle ones
         std::array<std::size_t, BANDS> special_queued{};
         std::array<TaskQueue, BANDS> main;
+        std::array<Parked, BANDS> pool_parked;  ///< per band of `pool` (not counted in special_queued)
+        std::array<Parked, BANDS> main_parked;  ///< per band of `main`
         WakeSignal work_cv;
         WakeSignal main_cv;
         std::condition_variable_any timer_cv;  ///< the timer thread's (it needs timed waits)
@@ -540,43 +562,61 @@ namespace kestrel {
             return true;
         }
 
-        /// highest band first, FIFO within a band, skipping tasks whose groups are full (they wait in place)
+        /// highest band first, FIFO within a band; a task whose groups are full is parked (Parked) and waits there
         std::optional<Task> pop(std::array<TaskQueue, BANDS>& queues, bool use_groups) {
             const bool from_pool = &queues == &pool;
-            for (auto& queue : queues) {
-                const Reaction* blocked = nullptr;  // tasks of one reaction share its groups: looked up once
-                for (std::size_t i = 0; i < queue.size(); ++i) {
-                    const Task& candidate = queue.at(i);
-                    if (use_groups && !candidate.reaction->groups_.empty() &&
-                        (candidate.reaction == blocked || !groups_free(candidate))) {
-                        blocked = candidate.reaction;
+            auto& parked_bands   = from_pool ? pool_parked : main_parked;
+            for (std::size_t band = 0; band < BANDS; ++band) {
+                TaskQueue& queue = queues.at(band);
+                Parked& parked   = parked_bands.at(band);
+                if (parked.size > 0) {
+                    TaskQueue* oldest = nullptr;
+                    for (auto& [reaction, waiting] : parked.by_reaction) {
+                        if (!waiting.empty() && (!use_groups || groups_free(waiting.at(0))) &&
+                            (oldest == nullptr || waiting.at(0).id < oldest->at(0).id)) {
+                            oldest = &waiting;
+                        }
+                    }
+                    if (oldest != nullptr) {
+                        --parked.size;
+                        return took(oldest->take(0), band, from_pool, queue.empty() && parked.size == 0);
+                    }
+                }
+                while (!queue.empty()) {
+                    if (use_groups && !queue.at(0).reaction->groups_.empty() && !groups_free(queue.at(0))) {
+                        if (from_pool) {
+                            --special_queued.at(band);  // out of the queue: a whole-band take may swap it again
+                        }
+                        parked.push(queue.take(0));
                         continue;
                     }
-                    std::optional<Task> task(queue.take(i));
-                    if (from_pool) {
-                        const auto band = static_cast<std::size_t>(&queue - queues.data());
-                        if (!task->reaction->groups_.empty() || task->idle_) {
-                            --special_queued.at(band);
-                        }
-                        if (queue.empty()) {
-                            clear_band(band);
-                        }
+                    Task task = queue.take(0);
+                    if (from_pool && (!task.reaction->groups_.empty() || task.idle_)) {
+                        --special_queued.at(band);
                     }
-                    --queued;
-                    if (from_pool) {
-                        add_pool_queued(-1);
-                    }
-                    ++running;
-                    for (const auto& [key, concurrency] : task->reaction->groups_) {
-                        ++groups_held[key];
-                    }
-                    if (!task->idle_) {
-                        work_since_idle = true;
-                    }
-                    return task;
+                    return took(std::move(task), band, from_pool, queue.empty() && parked.size == 0);
                 }
             }
             return std::nullopt;
+        }
+
+        /// the bookkeeping of pop() for a task it took out of `band` (lock held)
+        std::optional<Task> took(Task task, std::size_t band, bool from_pool, bool band_empty) {
+            if (from_pool && band_empty) {
+                clear_band(band);
+            }
+            --queued;
+            if (from_pool) {
+                add_pool_queued(-1);
+            }
+            ++running;
+            for (const auto& [key, concurrency] : task.reaction->groups_) {
+                ++groups_held[key];
+            }
+            if (!task.idle_) {
+                work_since_idle = true;
+            }
+            return std::optional<Task>(std::move(task));
         }
 
         /// after a task ran (lock held): release its groups; true when the plant just became idle
@@ -657,7 +697,7 @@ namespace kestrel {
                     rest.push_back(std::move(task));
                 }
             }
-            if (queue.empty()) {
+            if (queue.empty() && pool_parked.at(band).size == 0) {
                 clear_band(band);
             }
             const std::size_t more = rest.size();
@@ -733,7 +773,8 @@ namespace kestrel {
                     continue;
                 }
                 if (state == State::STOPPING &&
-                    std::all_of(pool.begin(), pool.end(), [](const auto& q) { return q.empty(); })) {
+                    std::all_of(pool.begin(), pool.end(), [](const auto& q) { return q.empty(); }) &&
+                    std::all_of(pool_parked.begin(), pool_parked.end(), [](const auto& p) { return p.size == 0; })) {
                     main_cv.notify_all();
                     return;
                 }
@@ -946,6 +987,11 @@ namespace kestrel {
             for (auto& q : impl_->main) {
                 q.clear();
             }
+            for (auto* bands : {&impl_->pool_parked, &impl_->main_parked}) {
+                for (auto& parked : *bands) {
+                    parked = Parked{};
+                }
+            }
             impl_->timers.clear();
         }
         while (!impl_->reactors.empty()) {
@@ -1104,6 +1150,18 @@ namespace kestrel {
                             s.pool_bands.store(0, std::memory_order_release);
                             s.special_queued.fill(0);
                         }
+                    }
+                    for (auto& parked : queues == &s.pool ? s.pool_parked : s.main_parked) {
+                        for (auto& [reaction, waiting] : parked.by_reaction) {
+                            s.queued -= waiting.size();
+                            if (queues == &s.pool) {
+                                s.add_pool_queued(-static_cast<long>(waiting.size()));
+                            }
+                            while (!waiting.empty()) {
+                                dropped.push_back(waiting.take(0));
+                            }
+                        }
+                        parked.size = 0;
                     }
                 }
             }

@@ -956,8 +956,8 @@ namespace {
 TEST(PowerPlant, ManyProducersOnFewCoresDeliverEveryMessageInOrder) {
     // three times as many emitting threads as this machine's cores, with workers that sleep at once: the locks'
     // yield path and every sleep and wake-up are taken many times. The producers keep the backlog under BACKLOG
-    // messages: a task taken from behind group-blocked ones costs a scan of them (docs/runtime.md), and an
-    // unbounded backlog of Sync tasks would make this test measure that instead
+    // messages, so the workers run dry and fall asleep now and then; behind the Sync reaction's waiting tasks
+    // the others keep running (they are parked, not stepped over)
     constexpr int PRODUCERS = 6;
     constexpr int EACH      = 20000;
     constexpr long BACKLOG  = 1000;
@@ -975,7 +975,7 @@ TEST(PowerPlant, ManyProducersOnFewCoresDeliverEveryMessageInOrder) {
                 plant.emit(std::make_unique<Numbered>(Numbered{p, i}));
                 emitted.fetch_add(1);
                 while (emitted.load() - tally.ordered.load() > BACKLOG) {
-                    std::this_thread::yield();  // the workers run dry and fall asleep now and then
+                    std::this_thread::yield();
                 }
             }
         });
