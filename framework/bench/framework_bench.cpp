@@ -292,6 +292,62 @@ namespace {
     }
     BENCHMARK(BM_BareQueue)->UseRealTime()->Unit(benchmark::kMillisecond);
 
+    struct Backlogged {
+        int value = 0;
+    };
+    struct OneAtATime {};
+    /// a Sync reaction whose first task holds its group until released, and a plain reaction on the same message
+    class SyncBacklog : public Reactor {
+    public:
+        explicit SyncBacklog(Environment env) : Reactor(std::move(env)) {
+            on<Trigger<Backlogged>, Sync<OneAtATime>>().then([this] {
+                while (!released.load(std::memory_order_acquire)) {
+                    std::this_thread::yield();
+                }
+                synced.fetch_add(1, std::memory_order_release);
+            });
+            on<Trigger<Backlogged>>().then([this] { plain.fetch_add(1, std::memory_order_release); });
+        }
+        std::atomic<bool> released{false};
+        std::atomic<long> synced{0};
+        std::atomic<long> plain{0};
+    };
+
+    /// two workers; range(0) messages, each making a Sync task and a plain one, while the first Sync task holds
+    /// its group: timed until every plain task ran, so they had to get past up to range(0) waiting Sync tasks
+    void BM_SyncBacklog(benchmark::State& state) {
+        const auto n = static_cast<long>(state.range(0));
+        for (auto _ : state) {
+            state.PauseTiming();
+            PowerPlant::Options options;
+            options.threads = 2;
+            PowerPlant plant(options);
+            auto& reactor = plant.install<SyncBacklog>();
+            std::thread runner([&plant] { plant.start(); });
+            while (!plant.running()) {
+                std::this_thread::yield();
+            }
+            state.ResumeTiming();
+            for (long i = 0; i < n; ++i) {
+                plant.emit(std::make_unique<Backlogged>());
+            }
+            while (reactor.plain.load(std::memory_order_acquire) != n) {
+                std::this_thread::yield();
+            }
+            state.PauseTiming();
+            reactor.released.store(true, std::memory_order_release);
+            while (reactor.synced.load(std::memory_order_acquire) != n) {
+                std::this_thread::yield();
+            }
+            plant.shutdown();
+            runner.join();
+            state.ResumeTiming();
+        }
+        state.SetItemsProcessed(state.iterations() * n);
+        state.SetLabel("plain tasks past waiting Sync tasks, 2 workers");
+    }
+    BENCHMARK(BM_SyncBacklog)->Arg(2000)->Arg(20000)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
+
     /// hand-off of an image of range(0) bytes, inline emit -> callback: time must not depend on size (the image is
     /// shared, never copied). Manual timing of the emit alone: images are made and freed outside it.
     void BM_ImageHandOff(benchmark::State& state) {
