@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -93,7 +94,7 @@ namespace {
 
     /// the machine's state, for reading the cross-core figures below: the one-way time for a cache line written on
     /// one core to be seen on the other (two threads pass a counter back and forth). On the reference VM it moves
-    /// between about 70 and 210 ns from hour to hour, and every cross-core figure moves with it
+    /// between about 50 and 230 ns from hour to hour, and every cross-core figure moves with it
     void BM_CoreToCoreLine(benchmark::State& state) {
         alignas(64) std::atomic<std::int64_t> turn{0};
         std::atomic<bool> stop{false};
@@ -144,37 +145,38 @@ namespace {
     }
     BENCHMARK(BM_InlineEmitToCallback)->Arg(1)->Arg(0);
 
-    /// a threaded plant with one worker that spins `spin_us` before sleeping and a Sink, started on its own thread
-    /// and shut down at the end of the scope
-    struct OneWorker {
-        explicit OneWorker(std::int64_t spin_us)
-            : plant(options(spin_us)), sink(plant.install<Sink>()), runner([this] { plant.start(); }) {
+    /// a threaded plant with `threads` workers that spin `spin_us` before sleeping and one R, started on its own
+    /// thread and shut down at the end of the scope
+    template <typename R>
+    struct Started {
+        Started(int threads, std::int64_t spin_us)
+            : plant(options(threads, spin_us)), reactor(plant.install<R>()), runner([this] { plant.start(); }) {
             while (!plant.running()) {
                 std::this_thread::yield();
             }
         }
-        ~OneWorker() {
+        ~Started() {
             plant.shutdown();
             runner.join();
         }
-        OneWorker(const OneWorker&)            = delete;
-        OneWorker& operator=(const OneWorker&) = delete;
-        static PowerPlant::Options options(std::int64_t spin_us) {
+        Started(const Started&)            = delete;
+        Started& operator=(const Started&) = delete;
+        static PowerPlant::Options options(int threads, std::int64_t spin_us) {
             PowerPlant::Options o;
-            o.threads = 1;
+            o.threads = threads;
             o.spin    = std::chrono::microseconds(spin_us);
             return o;
         }
         PowerPlant plant;
-        Sink& sink;
+        R& reactor;
         std::thread runner;
     };
 
     /// LOCAL emit from another thread -> callback on a one-worker threaded plant, one message in flight at a time
     void BM_QueuedEmitToCallback(benchmark::State& state) {
-        OneWorker running(state.range(0));
+        Started<Sink> running(1, state.range(0));
         PowerPlant& plant = running.plant;
-        Sink& sink        = running.sink;
+        Sink& sink        = running.reactor;
         std::vector<std::int64_t> samples;
         samples.reserve(1 << 20);
         std::uint64_t expected = 0;
@@ -196,9 +198,9 @@ namespace {
 
     /// messages per second end to end: one producer thread, one worker that spins range(0) us before sleeping
     void BM_Throughput(benchmark::State& state) {
-        OneWorker running(state.range(0));
+        Started<Sink> running(1, state.range(0));
         PowerPlant& plant             = running.plant;
-        Sink& sink                    = running.sink;
+        Sink& sink                    = running.reactor;
         constexpr std::uint64_t BATCH = 10000;
         std::uint64_t expected        = 0;
         for (auto _ : state) {
@@ -319,17 +321,12 @@ namespace {
         const auto n = static_cast<long>(state.range(0));
         for (auto _ : state) {
             state.PauseTiming();
-            PowerPlant::Options options;
-            options.threads = 2;
-            PowerPlant plant(options);
-            auto& reactor = plant.install<SyncBacklog>();
-            std::thread runner([&plant] { plant.start(); });
-            while (!plant.running()) {
-                std::this_thread::yield();
-            }
+            std::optional<Started<SyncBacklog>> running;
+            running.emplace(2, PowerPlant::Options{}.spin.count());
+            SyncBacklog& reactor = running->reactor;
             state.ResumeTiming();
             for (long i = 0; i < n; ++i) {
-                plant.emit(std::make_unique<Backlogged>());
+                running->plant.emit(std::make_unique<Backlogged>());
             }
             while (reactor.plain.load(std::memory_order_acquire) != n) {
                 std::this_thread::yield();
@@ -339,8 +336,7 @@ namespace {
             while (reactor.synced.load(std::memory_order_acquire) != n) {
                 std::this_thread::yield();
             }
-            plant.shutdown();
-            runner.join();
+            running.reset();
             state.ResumeTiming();
         }
         state.SetItemsProcessed(state.iterations() * n);

@@ -160,8 +160,7 @@ namespace kestrel {
             std::atomic<int> waiters_{0};  ///< threads inside wait()
         };
 
-        /// FIFO of tasks kept by value in one growing ring (no allocation per task once warm); tasks whose groups
-        /// are full wait in place, so one may be taken from the middle
+        /// FIFO of tasks kept by value in one growing ring (no allocation per task once warm)
         class TaskQueue {
         public:
             [[nodiscard]] bool empty() const { return size_ == 0; }
@@ -183,26 +182,19 @@ namespace kestrel {
                 at(0) = std::move(task);
                 ++size_;
             }
-            /// remove element i, keeping the order of the rest: the shorter side moves up by one (a task taken
-            /// from behind a few group-blocked ones costs a few moves, not a move of the whole queue)
-            Task take(std::size_t i) {
-                Task out = std::move(at(i));
-                if (2 * i < size_) {
-                    for (std::size_t j = i; j > 0; --j) {
-                        at(j) = std::move(at(j - 1));
-                    }
-                    head_ = (head_ + 1) & (slots_.size() - 1);
-                } else {
-                    for (std::size_t j = i; j + 1 < size_; ++j) {
-                        at(j) = std::move(at(j + 1));
-                    }
-                }
+            Task take_front() {
+                Task out = std::move(at(0));
+                head_    = (head_ + 1) & (slots_.size() - 1);
                 --size_;
                 return out;
             }
+            Task take_back() {
+                --size_;
+                return std::move(at(size_));
+            }
             void clear() {
                 while (size_ > 0) {
-                    take(0);
+                    take_front();
                 }
             }
             void swap(TaskQueue& other) noexcept {
@@ -453,12 +445,10 @@ namespace kestrel {
                     const std::size_t band = band_of(task.priority);
                     const bool special     = !task.reaction->groups_.empty() || task.idle_;
                     queues.at(band).push_back(std::move(task));
+                    ++queued;
                     if (!on_main) {
                         mark_band(band);
                         special_queued.at(band) += special ? 1 : 0;
-                    }
-                    ++queued;
-                    if (!on_main) {
                         add_pool_queued(1);
                     }
                     wake_main = on_main;
@@ -579,7 +569,7 @@ namespace kestrel {
                     }
                     if (oldest != nullptr) {
                         --parked.size;
-                        return took(oldest->take(0), band, from_pool, queue.empty() && parked.size == 0);
+                        return took(oldest->take_front(), band, from_pool, queue.empty() && parked.size == 0);
                     }
                 }
                 while (!queue.empty()) {
@@ -587,10 +577,10 @@ namespace kestrel {
                         if (from_pool) {
                             --special_queued.at(band);  // out of the queue: a whole-band take may swap it again
                         }
-                        parked.push(queue.take(0));
+                        parked.push(queue.take_front());
                         continue;
                     }
-                    Task task = queue.take(0);
+                    Task task = queue.take_front();
                     if (from_pool && (!task.reaction->groups_.empty() || task.idle_)) {
                         --special_queued.at(band);
                     }
@@ -688,7 +678,7 @@ namespace kestrel {
                 const auto workers    = static_cast<std::size_t>(std::max(1, plant.options_.threads));
                 const std::size_t cap = std::min(MAX_BATCH, queue.size() / workers);
                 while (rest.size() < cap && !queue.empty() && queue.at(0).reaction->groups_.empty()) {
-                    Task task = queue.take(0);
+                    Task task = queue.take_front();
                     if (task.idle_) {
                         --special_queued.at(band);
                     } else {
@@ -716,7 +706,7 @@ namespace kestrel {
             first           = Task{};  // the data is released outside the lock
             std::size_t ran = 0;
             while (!rest.empty() && !higher_queued(band) && !dropping.load(std::memory_order_relaxed)) {
-                Task task = rest.take(0);
+                Task task = rest.take_front();
                 run_task(task);
                 ++ran;
             }
@@ -737,7 +727,7 @@ namespace kestrel {
                         queue.swap(rest);
                     } else {
                         while (!rest.empty()) {
-                            queue.push_front(rest.take(rest.size() - 1));
+                            queue.push_front(rest.take_back());
                         }
                     }
                     queued += left;
@@ -1137,33 +1127,27 @@ namespace kestrel {
             }
             if (force) {
                 s.dropping.store(true, std::memory_order_relaxed);
-                for (auto* queues : {&s.pool, &s.main}) {
-                    for (auto& q : *queues) {
-                        s.queued -= q.size();
-                        if (queues == &s.pool) {
-                            s.add_pool_queued(-static_cast<long>(q.size()));
-                        }
-                        while (!q.empty()) {
-                            dropped.push_back(q.take(0));
-                        }
-                        if (queues == &s.pool) {
-                            s.pool_bands.store(0, std::memory_order_release);
-                            s.special_queued.fill(0);
-                        }
+                const auto drop = [&](TaskQueue& q, bool from_pool) {
+                    s.queued -= q.size();
+                    if (from_pool) {
+                        s.add_pool_queued(-static_cast<long>(q.size()));
                     }
-                    for (auto& parked : queues == &s.pool ? s.pool_parked : s.main_parked) {
+                    while (!q.empty()) {
+                        dropped.push_back(q.take_front());
+                    }
+                };
+                for (const bool from_pool : {true, false}) {
+                    for (std::size_t band = 0; band < BANDS; ++band) {
+                        drop((from_pool ? s.pool : s.main).at(band), from_pool);
+                        Parked& parked = (from_pool ? s.pool_parked : s.main_parked).at(band);
                         for (auto& [reaction, waiting] : parked.by_reaction) {
-                            s.queued -= waiting.size();
-                            if (queues == &s.pool) {
-                                s.add_pool_queued(-static_cast<long>(waiting.size()));
-                            }
-                            while (!waiting.empty()) {
-                                dropped.push_back(waiting.take(0));
-                            }
+                            drop(waiting, from_pool);
                         }
                         parked.size = 0;
                     }
                 }
+                s.pool_bands.store(0, std::memory_order_release);
+                s.special_queued.fill(0);
             }
             s.pending_delays = 0;
             s.timers.clear();

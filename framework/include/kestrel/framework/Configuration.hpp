@@ -33,7 +33,7 @@ namespace kestrel {
     };
 
     /// The per-plant configuration service behind the Configuration word: the layer settings and the file watcher.
-    /// ConfigurationService::set_search_path can replace `root` by several folders.
+    ///
     /// Set the layers before installing modules: `plant.extension<ConfigurationService>().set_layers({...})`.
     /// In THREADED mode a watcher thread polls the files; in STEPPED mode nothing changes by itself (a stepped run
     /// stays reproducible) and a test calls poll().
@@ -105,7 +105,7 @@ namespace kestrel {
 
     /// The Configuration word, written with the extension hooks alone:
     /// `on<Configuration<WalkConfig>>("Walk.yaml").then([this](const WalkConfig& c) { ... })`.
-    /// ConfigurationService::set_search_path can replace `root` by several folders.
+    ///
     /// T is a typed config struct with a `void read(config::Reader&, T&)` found by ADL. bind() reads the layered
     /// file (ConfigurationLayers) and runs the callback once, inline, while the reactor is being installed; a bad
     /// file makes install() throw config::Error ("config/Walk.yaml: step.height: expected 0 .. 0.2 m, got 1.5").
