@@ -218,13 +218,6 @@ namespace kestrel::director {
         s.dispatch();
     }
 
-    void DirectorService::set_enabled(ProviderId id, bool enabled) {
-        auto& s = *impl_;
-        const std::lock_guard lock(s.mutex);
-        s.solver.set_enabled(id, enabled);
-        s.dispatch();
-    }
-
     void DirectorService::enabled_changed(const Reaction& reaction) {
         auto* b = reaction.state<ProviderBinding>();
         if (b == nullptr || b->id == NO_PROVIDER) {
@@ -393,15 +386,8 @@ namespace kestrel::director {
     }
 
     void set_enabled(const ReactionHandle& handle, bool enabled) {
-        auto r = handle.reaction();
-        if (!r) {
-            return;
-        }
-        // the provider's enable-change hook tells the Director; this also covers a handle flipped before start
+        // the provider's enable-change hook tells the Director (it is registered before the handle exists)
         handle.enable(enabled);
-        if (r->state<DirectorService::ProviderBinding>() != nullptr) {
-            r->powerplant().extension<DirectorService>().enabled_changed(*r);
-        }
     }
 
 }  // namespace kestrel::director

@@ -24,16 +24,18 @@ namespace kestrel::visualmesh {
     namespace detail {
 
         void run_layer_scalar(const LayerCall& c) {
-            // one point at a time: gather by reading the neighbour rows, accumulate into the padded output row
+            // one point at a time: gather by reading the neighbour rows (the transposed table the vector kernels use,
+            // in units of 16 bytes), accumulate into the padded output row
             const PackedLayer& L = *c.layer;
             const int32_t up     = L.padded_units;
             for (int32_t p = c.begin; p < c.end; ++p) {
                 float* out = c.out + static_cast<std::size_t>(p) * c.out_stride;
                 std::copy(L.biases, L.biases + up, out);
                 for (int32_t s = 0; s < L.sources; ++s) {
-                    const int32_t idx = s == 0 ? p : c.neighbours[static_cast<std::size_t>(p) * c.slots + (s - 1)];
-                    const float* row  = c.in + static_cast<std::size_t>(idx) * c.in_stride;
-                    const float* w    = L.weights + static_cast<std::size_t>(s) * L.inputs * up;
+                    const int32_t idx =
+                        s == 0 ? p : c.columns[static_cast<std::size_t>(s - 1) * c.column_stride + p] / 16;
+                    const float* row = c.in + static_cast<std::size_t>(idx) * c.in_stride;
+                    const float* w   = L.weights + static_cast<std::size_t>(s) * L.inputs * up;
                     for (int32_t ch = 0; ch < L.inputs; ++ch) {
                         const float x = row[ch];
                         for (int32_t u = 0; u < up; ++u) {
@@ -232,16 +234,24 @@ namespace kestrel::visualmesh {
         Impl(const Impl&)            = delete;
         Impl& operator=(const Impl&) = delete;
 
+        /// input channels per interleaved group of a layer padded to `padded_units` (0: not interleaved): only the
+        /// AVX-512 kernels read interleaved weights, for 16- and 8-wide layers
+        int32_t interleave_group(int32_t padded_units) const {
+            if (isa != Isa::AVX512) {
+                return 0;
+            }
+            return padded_units == 16 ? 2 : padded_units == 8 ? 4 : 0;
+        }
+
         void pack() {
             // weights as (rows x padded_units) with zero padding, so every output row is whole vectors
             const int slots   = model.slots();
             std::size_t total = 0;
             for (const Layer& layer : model.layers) {
-                const auto up = static_cast<std::size_t>(round_up(layer.units, 8));
-                total += (static_cast<std::size_t>(layer.rows(slots)) + 1) * up;
-                if (up == 8 || up == 16) {
+                const int32_t up = round_up(layer.units, 8);
+                total += (static_cast<std::size_t>(layer.rows(slots)) + 1) * static_cast<std::size_t>(up);
+                if (const int32_t group = interleave_group(up); group > 0) {
                     const std::size_t sources = layer.gather ? 1 + slots : 1;
-                    const int32_t group       = up == 16 ? 2 : 4;
                     total += sources * static_cast<std::size_t>((layer.inputs + group - 1) / group) * 32;
                 }
             }
@@ -266,12 +276,11 @@ namespace kestrel::visualmesh {
                 std::copy(layer.biases.begin(), layer.biases.end(), out);
                 p.biases = out;
                 out += p.padded_units;
-                // 16- and 8-wide layers also get their weights interleaved by groups of 2 (16 wide) or 4 (8 wide)
-                // input channels, two vectors of 16 per group, for the AVX-512 kernels that broadcast a whole group:
-                // lane g_size * u + j of vector v holds W[g_size * k + j][(16 / g_size) * v + u], zero past the
+                // on AVX-512, 16- and 8-wide layers also get their weights interleaved by groups of 2 (16 wide) or 4 (8
+                // wide) input channels, two vectors of 16 per group, for the AVX-512 kernels that broadcast a whole
+                // group: lane g_size * u + j of vector v holds W[g_size * k + j][(16 / g_size) * v + u], zero past the
                 // last channel
-                if (p.padded_units == 8 || p.padded_units == 16) {
-                    const int32_t group   = p.padded_units == 16 ? 2 : 4;
+                if (const int32_t group = interleave_group(p.padded_units); group > 0) {
                     const int32_t per_vec = 16 / group;  // units per vector
                     const int32_t groups  = (layer.inputs + group - 1) / group;
                     p.interleaved_weights = out;
@@ -360,8 +369,6 @@ namespace kestrel::visualmesh {
                 call.in_stride     = strides[l];
                 call.out           = features[(l + 1) % 2].data();
                 call.out_stride    = strides[l + 1];
-                call.neighbours    = points->neighbours.data();
-                call.slots         = points->slots;
                 call.columns       = columns.data();
                 call.column_stride = column_stride;
                 call.begin         = begin;

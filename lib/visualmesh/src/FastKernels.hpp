@@ -27,15 +27,13 @@ namespace kestrel::visualmesh::detail {
 
     // one call: points [begin, end) of `in` (rows of in_stride floats) into `out` (rows of out_stride floats)
     struct LayerCall {
-        const PackedLayer* layer  = nullptr;
-        const float* in           = nullptr;
-        int32_t in_stride         = 0;
-        float* out                = nullptr;
-        int32_t out_stride        = 0;
-        const int32_t* neighbours = nullptr;  // (n + 1) x slots
-        int32_t slots             = 0;
-        // the same table transposed, slot s of point i at s * column_stride + i, as byte offsets at a row stride of
-        // 4 floats (index x 16): a layer with input stride S scales them by S / 4 inside the address
+        const PackedLayer* layer = nullptr;
+        const float* in          = nullptr;
+        int32_t in_stride        = 0;
+        float* out               = nullptr;
+        int32_t out_stride       = 0;
+        // the neighbour table transposed, slot s of point i at s * column_stride + i, as byte offsets at a row
+        // stride of 4 floats (index x 16): a layer with input stride S scales them by S / 4 inside the address
         const int32_t* columns = nullptr;
         int32_t column_stride  = 0;
         int32_t begin          = 0;

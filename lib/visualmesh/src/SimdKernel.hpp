@@ -99,10 +99,9 @@ namespace kestrel::visualmesh::detail {
 #endif
 
         // e^x: x = n ln2 + r with |r| <= ln2 / 2, e^r by a degree-6 Taylor polynomial (relative error < 1.3e-7,
-        // about one float ulp), then scaled by 2^n; inputs are clamped to the finite float range
+        // about one float ulp), then scaled by 2^n; x must already be in the range the caller can afford
         template <class V>
-        typename V::type vexp(typename V::type x) {
-            x                        = V::min(V::max(x, V::set1(-87.0F)), V::set1(88.0F));
+        typename V::type vexp_unclamped(typename V::type x) {
             const typename V::type n = V::round(V::mul(x, V::set1(1.4426950408889634F)));
             typename V::type r       = V::fma(n, V::set1(-0.693145751953125F), x);
             r                        = V::fma(n, V::set1(-1.428606765330187e-06F), r);
@@ -116,24 +115,20 @@ namespace kestrel::visualmesh::detail {
             return V::ldexp(p, n);
         }
 
-        // e^x - 1 scaled for the negative side of SELU, x <= 0: no upper clamp is needed, and with AVX-512 none at
-        // all (scalef underflows to 0 cleanly)
+        // e^x with the input clamped to the finite float range
+        template <class V>
+        typename V::type vexp(typename V::type x) {
+            return vexp_unclamped<V>(V::min(V::max(x, V::set1(-87.0F)), V::set1(88.0F)));
+        }
+
+        // e^x for the negative side of SELU, x <= 0: no upper clamp is needed, and with AVX-512 none at all (scalef
+        // underflows to 0 cleanly)
         template <class V>
         typename V::type vexp_nonpositive(typename V::type x) {
 #ifndef __AVX512F__
             x = V::max(x, V::set1(-87.0F));
 #endif
-            const typename V::type n = V::round(V::mul(x, V::set1(1.4426950408889634F)));
-            typename V::type r       = V::fma(n, V::set1(-0.693145751953125F), x);
-            r                        = V::fma(n, V::set1(-1.428606765330187e-06F), r);
-            typename V::type p       = V::set1(1.0F / 720.0F);
-            p                        = V::fma(p, r, V::set1(1.0F / 120.0F));
-            p                        = V::fma(p, r, V::set1(1.0F / 24.0F));
-            p                        = V::fma(p, r, V::set1(1.0F / 6.0F));
-            p                        = V::fma(p, r, V::set1(0.5F));
-            p                        = V::fma(p, r, V::set1(1.0F));
-            p                        = V::fma(p, r, V::set1(1.0F));
-            return V::ldexp(p, n);
+            return vexp_unclamped<V>(x);
         }
 
         // the activations of one point's NV output vectors, then the store; the activation is a template argument so

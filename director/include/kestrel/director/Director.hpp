@@ -73,8 +73,6 @@ namespace kestrel::director {
         /// Register a reaction's provider once all its words are bound; logs and returns false on bad use.
         bool register_provider(Reaction& reaction, ProviderBinding& binding);
         void remove_provider(ProviderId id);
-        /// Enable or disable a provider (the Director skips disabled providers).
-        void set_enabled(ProviderId id, bool enabled);
         /// A provider reaction's enabled flag changed (its enable-change hook): mirror its current value.
         void enabled_changed(const Reaction& reaction);
 
