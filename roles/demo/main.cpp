@@ -43,19 +43,6 @@ namespace kestrel::demo {
 
     const std::filesystem::path SOURCE = KESTREL_SOURCE_DIR;
 
-    /// Walk.yaml: the walk parameters and the arm pose held while walking.
-    struct WalkFile {
-        walk::WalkConfig walk{};
-        double shoulder_pitch = 1.7;
-        double shoulder_roll  = 0.2;
-        double elbow          = -0.7;
-    };
-    void read(config::Reader& r, WalkFile& f) {
-        r.object("walk", f.walk).section("arms", [&](config::Reader& a) {
-            a.field("shoulder_pitch", f.shoulder_pitch).field("shoulder_roll", f.shoulder_roll).field("elbow", f.elbow);
-        });
-    }
-
     /// What the demo measured.
     struct Outcome {
         bool kicked                 = false;  ///< the play reported its kick Done
@@ -133,10 +120,10 @@ namespace kestrel::demo {
                     if (!outcome.struck) {
                         still_ball_ = g.rBFf;
                     }
-                    const Eigen::Vector2d moved = (g.rBFf - outcome.ball_before).head<2>();
-                    const Eigen::Vector2d aim   = goal - outcome.ball_before.head<2>();
                     if (outcome.struck) {
-                        outcome.ball_travel = moved.norm();
+                        const Eigen::Vector2d moved = (g.rBFf - outcome.ball_before).head<2>();
+                        const Eigen::Vector2d aim   = goal - outcome.ball_before.head<2>();
+                        outcome.ball_travel         = moved.norm();
                         outcome.ball_aim_error =
                             std::abs(math::wrap_angle(std::atan2(moved.y(), moved.x()) - std::atan2(aim.y(), aim.x())));
                     }
@@ -180,7 +167,8 @@ namespace kestrel::demo {
         w.robot = sim::nugus_robot();
         std::vector<double> stand(nugus::SERVO_COUNT, 0.0);
         {
-            const auto file  = config::read_file<WalkFile>(SOURCE / "module/skill/Walk/config/Walk.yaml");
+            const auto file =
+                config::read_file<module::skill::WalkFileConfig>(SOURCE / "module/skill/Walk/config/Walk.yaml");
             const auto model = kinematics::parse_urdf_file(nugus::robot_files().urdf);
             walk::WalkGenerator g(file.walk);
             walk::LegSolver legs(model, [] {
@@ -217,7 +205,8 @@ namespace kestrel::demo {
 
         PowerPlant plant(PowerPlant::stepped());
         auto& configuration = plant.extension<ConfigurationService>();
-        configuration.set_layers(ConfigurationLayers{config_search_path().front(), "sim", "", "demo"});
+        // each module's file comes from the first search-path folder holding it (the layers' root is unused then)
+        configuration.set_layers(ConfigurationLayers{{}, "sim", "", "demo"});
         configuration.set_search_path(config_search_path());
         plant.install<ConsoleLogHandler>();
         Outcome outcome;

@@ -56,8 +56,8 @@ namespace kestrel::module::strategy {
         const double yaw           = math::yaw_of(Hft.linear());
         out.rSTt                   = Eigen::Rotation2Dd(-yaw).toRotationMatrix() * (rSFf - Hft.translation().head<2>());
         out.heading_error          = math::wrap_angle(heading - yaw);
-        out.aligned = out.rSTt.norm() < c.position_tolerance && std::abs(out.heading_error) < c.heading_tolerance;
-        const double distance = out.rSTt.norm();
+        const double distance      = out.rSTt.norm();
+        out.aligned = distance < c.position_tolerance && std::abs(out.heading_error) < c.heading_tolerance;
         if (distance > c.far) {
             // far: face the spot and walk at it
             const double bearing = std::atan2(out.rSTt.y(), out.rSTt.x());
@@ -86,11 +86,10 @@ namespace kestrel::module::strategy {
 
     struct WalkToBallAndKick::State {
         WalkToBallAndKickConfig config;
-        std::optional<PlayTask> task;  ///< the task being played
-        bool foot_set  = false;
-        bool kick_left = false;
-        bool aligned   = false;  ///< lined up once: the approach stands, the kick may go
-        KickTask kick;           ///< the kick as first asked for: re-emitted unchanged so the kick is not restarted
+        std::optional<PlayTask> task;   ///< the task being played
+        std::optional<bool> kick_left;  ///< the kicking foot, chosen at the first approach tick of a task
+        bool aligned = false;           ///< lined up once: the approach stands, the kick may go
+        KickTask kick;  ///< the kick as first asked for: re-emitted unchanged so the kick is not restarted
 
         /// The ball and the robot from the latest estimates (nullopt while any is missing).
         struct View {
@@ -129,9 +128,9 @@ namespace kestrel::module::strategy {
                     emit<Task>(std::make_unique<Continue>());
                     return;
                 }
-                s.task     = task;
-                s.foot_set = false;
-                s.aligned  = false;
+                s.task = task;
+                s.kick_left.reset();
+                s.aligned = false;
                 emit<Task>(std::make_unique<KickBall>(), 20);
                 emit<Task>(std::make_unique<ApproachBall>(), 10);
                 emit<Task>(std::make_unique<LookAtBall>(), 5);
@@ -156,16 +155,15 @@ namespace kestrel::module::strategy {
                         emit<Task>(std::make_unique<WalkTask>());
                         return;
                     }
-                    if (!s.foot_set) {
-                        s.foot_set  = true;
+                    if (!s.kick_left) {
                         s.kick_left = kick_with_left(v->Hft.translation().head<2>(), v->rBFf, s.task->rGFf);
                         log<INFO>("walking to the ball",
                                   (v->rBFf - v->Hft.translation().head<2>()).norm(),
                                   "m away, kicking with the",
-                                  s.kick_left ? "left" : "right",
+                                  *s.kick_left ? "left" : "right",
                                   "foot");
                     }
-                    const ApproachCommand a = approach(s.config, v->Hft, v->rBFf, s.task->rGFf, s.kick_left);
+                    const ApproachCommand a = approach(s.config, v->Hft, v->rBFf, s.task->rGFf, *s.kick_left);
                     if (a.aligned) {
                         log<INFO>("lined up: spot", a.rSTt.norm(), "m away, heading off by", a.heading_error, "rad");
                         s.aligned   = true;
