@@ -30,10 +30,13 @@ namespace kestrel::filter {
 
     Lying classify_lying(const Eigen::Matrix3d& Rwt) {
         // the third row of Rwt holds the world-z component of each torso axis
-        const Eigen::Vector3d z = Rwt.row(2).transpose();
-        Eigen::Index axis       = 0;
-        z.cwiseAbs().maxCoeff(&axis);
-        const bool up = z[axis] > 0.0;
+        return classify_lying_up(Rwt.row(2).transpose());
+    }
+
+    Lying classify_lying_up(const Eigen::Vector3d& up_t) {
+        Eigen::Index axis = 0;
+        up_t.cwiseAbs().maxCoeff(&axis);
+        const bool up = up_t[axis] > 0.0;
         switch (axis) {
             case 0:
                 return up ? Lying::BACK : Lying::FRONT;

@@ -49,5 +49,19 @@ namespace kestrel::filter {
             EXPECT_EQ(classify_lying(rpy_to_rotation({0.0, 1.2, 0.0})), Lying::FRONT);  // mostly on the front
         }
 
+        TEST(FallDetector, ClassifiesFromTheUpDirectionInTheTorsoFrameAtAnyLength) {
+            // the world's up direction seen from the torso, as an accelerometer at rest measures it
+            EXPECT_EQ(classify_lying_up({0.0, 0.0, 9.81}), Lying::UPRIGHT);
+            EXPECT_EQ(classify_lying_up({-9.0, 0.5, 2.0}), Lying::FRONT);
+            EXPECT_EQ(classify_lying_up({0.4, 0.0, -0.1}), Lying::BACK);
+            EXPECT_EQ(classify_lying_up({0.1, 3.0, 1.0}), Lying::RIGHT_SIDE);
+            EXPECT_EQ(classify_lying_up({0.1, -3.0, 1.0}), Lying::LEFT_SIDE);
+            EXPECT_EQ(classify_lying_up({0.0, 0.2, -9.0}), Lying::UPSIDE_DOWN);
+            for (const Eigen::Vector3d& rpy : {Eigen::Vector3d(0.3, 1.2, -2.0), Eigen::Vector3d(-1.4, 0.2, 0.7)}) {
+                const Eigen::Matrix3d Rwt = math::rpy_to_rotation(rpy);
+                EXPECT_EQ(classify_lying_up(Rwt.row(2).transpose() * 7.0), classify_lying(Rwt));
+            }
+        }
+
     }  // namespace
 }  // namespace kestrel::filter

@@ -26,11 +26,8 @@ namespace kestrel::module::skill {
         if (specific_force_t.norm() < MIN_SPECIFIC_FORCE) {
             return filter::classify_lying(Rwt);
         }
-        // a torso attitude whose world z axis is the measured up direction (the heading does not matter here)
-        const Eigen::Matrix3d Rwt_gravity =
-            Eigen::Quaterniond::FromTwoVectors(specific_force_t.normalized(), Eigen::Vector3d::UnitZ())
-                .toRotationMatrix();
-        return filter::classify_lying(Rwt_gravity);
+        // at rest the specific force points up, so it is the world's up direction in the torso frame
+        return filter::classify_lying_up(specific_force_t);
     }
 
     struct GetUp::State {
@@ -70,7 +67,8 @@ namespace kestrel::module::skill {
             }
 
             // the script for the way the torso lies now (after a roll: where the roll ended)
-            const filter::Lying lying = s.has_force ? lying_from(s.force_t, s.Rwt) : filter::classify_lying(s.Rwt);
+            // (before the first reading force_t is zero, and lying_from falls back to the attitude)
+            const filter::Lying lying = lying_from(s.force_t, s.Rwt);
             std::string name;
             switch (lying) {
                 case filter::Lying::FRONT:

@@ -49,6 +49,9 @@ namespace kestrel::filter {
     /// Classifies by the torso axis that points most nearly along world z: x down -> FRONT, x up -> BACK,
     /// y up -> RIGHT_SIDE (lying on the right side), y down -> LEFT_SIDE, z up -> UPRIGHT, z down -> UPSIDE_DOWN.
     [[nodiscard]] Lying classify_lying(const Eigen::Matrix3d& Rwt);
+    /// The same from the world's up direction in the torso frame, `up_t` (any length): the torso axis with the
+    /// largest component of it, and that component's sign (classify_lying(Rwt) is classify_lying_up(Rwt.row(2))).
+    [[nodiscard]] Lying classify_lying_up(const Eigen::Vector3d& up_t);
     [[nodiscard]] std::string_view to_string(Lying lying);
     [[nodiscard]] std::string_view to_string(Balance balance);
 
