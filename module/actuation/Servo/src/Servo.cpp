@@ -12,12 +12,14 @@
 #include "kestrel/message/input.hpp"
 #include "kestrel/message/motion.hpp"
 #include "kestrel/message/platform.hpp"
+#include "kestrel/nugus/ServoTable.hpp"
 
 namespace kestrel::module::actuation {
 
     namespace {
-        constexpr int SERVO_COUNT = 20;  ///< NUgus servos (ServoID 0..19)
-        constexpr int FIRST_HEAD  = 18;  ///< HEAD_YAW: the head's servos travel in their own batch
+        constexpr int SERVO_COUNT = static_cast<int>(nugus::SERVO_COUNT);
+        /// HEAD_YAW: the head's servos travel in their own batch
+        constexpr int FIRST_HEAD = static_cast<int>(nugus::index(nugus::ServoID::HEAD_YAW));
 
         /// Internal: a batch is pending; the flush reaction runs behind this tick's servo runs.
         struct FlushServoBatch {};

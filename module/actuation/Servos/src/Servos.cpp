@@ -11,6 +11,7 @@
 
 #include "Servo.hpp"
 #include "kestrel/message/motion.hpp"
+#include "kestrel/nugus/ServoTable.hpp"
 
 namespace kestrel::module::actuation {
 
@@ -18,6 +19,11 @@ namespace kestrel::module::actuation {
 
     namespace {
         constexpr double SAME_POSITION = 1e-9;  ///< rad: re-emitted commands closer than this are the same goal
+        constexpr int SERVO_COUNT      = static_cast<int>(nugus::SERVO_COUNT);
+        constexpr int FIRST_HEAD       = static_cast<int>(nugus::index(nugus::ServoID::HEAD_YAW));
+        static_assert(FIRST_HEAD + 2 == SERVO_COUNT &&
+                          FIRST_HEAD + 1 == static_cast<int>(nugus::index(nugus::ServoID::HEAD_PITCH)),
+                      "the head's two servos come last");
 
         bool same_commands(const std::vector<ServoCommand>& a, const std::vector<ServoCommand>& b) {
             if (a.size() != b.size()) {
@@ -36,10 +42,10 @@ namespace kestrel::module::actuation {
         struct GroupState {
             std::mutex mutex;  // a group's runs (task, member Done, tick) may be queued together on a threaded plant
             bool has_pack = false;
-            std::vector<ServoCommand> commands;  ///< the members, as emitted
-            Clock::time_point since{};           ///< when the pack was emitted
-            bool reported = false;               ///< Done emitted for this pack
-            std::array<bool, 20> warned{};       ///< a foreign servo id was reported
+            std::vector<ServoCommand> commands;             ///< the members, as emitted
+            Clock::time_point since{};                      ///< when the pack was emitted
+            bool reported = false;                          ///< Done emitted for this pack
+            std::array<bool, nugus::SERVO_COUNT> warned{};  ///< a foreign servo id was reported
         };
     }  // namespace
 
@@ -64,10 +70,10 @@ namespace kestrel::module::actuation {
                     for (const ServoCommand& c : task.commands) {
                         if (((c.id == IDS) || ...)) {
                             commands.push_back(c);
-                        } else if (c.id >= 0 && c.id < 20 && !g.warned[static_cast<std::size_t>(c.id)]) {
+                        } else if (c.id >= 0 && c.id < SERVO_COUNT && !g.warned[static_cast<std::size_t>(c.id)]) {
                             g.warned[static_cast<std::size_t>(c.id)] = true;
                             log<WARN>(label, "servos: servo", c.id, "is not in this group; its command is dropped");
-                        } else if (c.id < 0 || c.id >= 20) {
+                        } else if (c.id < 0 || c.id >= SERVO_COUNT) {
                             log<WARN>(label, "servos: no servo", c.id, "; command dropped");
                         }
                     }
@@ -116,8 +122,9 @@ namespace kestrel::module::actuation {
     Servos::Servos(Environment environment) : BehaviourReactor(std::move(environment)) {
         // the single servos are the only way to the platform
         Servo::ensure_installed(powerplant);
-        provide_group<message::motion::BodyServos>("body", std::make_integer_sequence<int, 18>{});
-        provide_group<message::motion::HeadServos>("head", std::integer_sequence<int, 18, 19>{});
+        // the body is every servo before the head's two
+        provide_group<message::motion::BodyServos>("body", std::make_integer_sequence<int, FIRST_HEAD>{});
+        provide_group<message::motion::HeadServos>("head", std::integer_sequence<int, FIRST_HEAD, FIRST_HEAD + 1>{});
     }
 
 }  // namespace kestrel::module::actuation
