@@ -219,6 +219,16 @@ namespace kestrel::director {
         using Wait      = director::Wait;
         using RunReason = director::RunReason;
         using RunState  = director::RunState;
+
+        /// For a provider that a subtask's Done does not change (it holds its command): on SUBTASK_DONE emit
+        /// Continue, which keeps the pack (a run that emits nothing would remove it), and return true.
+        bool continue_on_subtask_done(RunReason reason) {
+            if (reason != RunReason::SUBTASK_DONE) {
+                return false;
+            }
+            emit<Task>(std::make_unique<Continue>());
+            return true;
+        }
     };
 
 }  // namespace kestrel::director

@@ -42,9 +42,8 @@ namespace kestrel::module::actuation {
         : BehaviourReactor(std::move(environment)), state_(std::make_shared<State>()) {
         auto state = state_;
         on<Provide<LegTask>, Needs<BodyServos>>().then("legs", [this, state](const LegTask& task, RunReason reason) {
-            if (reason == RunReason::SUBTASK_DONE) {
-                // the servos reached this command: keep holding it (the same task solves to the same angles)
-                emit<Task>(std::make_unique<director::Continue>());
+            // the servos reached this command: keep holding it (the same task solves to the same angles)
+            if (continue_on_subtask_done(reason)) {
                 return;
             }
             State& s = *state;

@@ -43,9 +43,8 @@ namespace kestrel::module::actuation {
         on<Provide<PlayScript>, Needs<BodyServos>, Needs<HeadServos>, Every<100, Per<std::chrono::seconds>>>().then(
             "play", [this, state](const PlayScript& task, RunReason reason) {
                 State& s = *state;
-                if (reason == RunReason::SUBTASK_DONE && s.timeline) {
-                    // the servos reached this tick's setpoints: hold them until the next 100 Hz tick samples anew
-                    emit<Task>(std::make_unique<director::Continue>());
+                // the servos reached this tick's setpoints: hold them until the next 100 Hz tick samples anew
+                if (s.timeline && continue_on_subtask_done(reason)) {
                     return;
                 }
                 if (reason == RunReason::NEW_TASK || !s.timeline) {

@@ -41,8 +41,7 @@ namespace kestrel::module::skill {
             .then("kick", [this, state](const KickTask& task, RunReason reason) {
                 State& s = *state;
                 // the servo group's Done changes nothing; after the script only a new task kicks again
-                if (reason == RunReason::SUBTASK_DONE) {
-                    emit<Task>(std::make_unique<Continue>());
+                if (continue_on_subtask_done(reason)) {
                     return;
                 }
                 // a new ball position is a new kick; the same kick re-emitted by its parent plays on (or stays

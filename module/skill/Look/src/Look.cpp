@@ -11,8 +11,7 @@ namespace kestrel::module::skill {
     Look::Look(Environment environment) : BehaviourReactor(std::move(environment)) {
         on<Provide<LookTask>, Needs<HeadTask>>().then("look", [this](const LookTask& task, RunReason reason) {
             // the head IK's Done changes nothing: the head holds where it looks
-            if (reason == RunReason::SUBTASK_DONE) {
-                emit<Task>(std::make_unique<Continue>());
+            if (continue_on_subtask_done(reason)) {
                 return;
             }
             auto head = std::make_unique<HeadTask>();

@@ -107,18 +107,10 @@ namespace kestrel::module::skill {
         };
 
         // the servo group's Done (every tick: its goals are immediate) changes nothing for a walk
-        auto ignored = [this](RunReason reason) {
-            if (reason == RunReason::SUBTASK_DONE) {
-                emit<Task>(std::make_unique<Continue>());
-                return true;
-            }
-            return false;
-        };
-
         // preferred: walk with the task's velocity (DYNAMIC while the engine moves)
         on<Provide<WalkTask>, Needs<BodyServos>, Every<100, Per<std::chrono::seconds>>>().then(
-            "walk", [state, tick, report, ignored](const WalkTask& task, RunReason reason) {
-                if (ignored(reason)) {
+            "walk", [this, state, tick, report](const WalkTask& task, RunReason reason) {
+                if (continue_on_subtask_done(reason)) {
                     return;
                 }
                 tick(task.velocity_target, reason == RunReason::OTHER_TRIGGER);
@@ -130,8 +122,8 @@ namespace kestrel::module::skill {
            Needs<BodyServos>,
            Causing<Stability, Stability::STANDING>,
            Every<100, Per<std::chrono::seconds>>>()
-            .then("stop", [state, tick, report, ignored](const WalkTask&, RunReason reason) {
-                if (ignored(reason)) {
+            .then("stop", [this, state, tick, report](const WalkTask&, RunReason reason) {
+                if (continue_on_subtask_done(reason)) {
                     return;
                 }
                 tick(Eigen::Vector3d::Zero(), reason == RunReason::OTHER_TRIGGER);
