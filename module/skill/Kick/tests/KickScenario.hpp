@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// One kick on the simulated NUgus through the Director, for the placement tests: the robot stands (a Walk task at
-// zero velocity), the ball is put at a given place in front of a sole, a Kick task outranking the walk kicks it.
+// The kick's stack on the simulated NUgus (also for the walk-kick test), and one kick through the Director for the
+// placement tests: the robot stands (a Walk task at zero velocity), the ball is put at a given place in front of a
+// sole, a Kick task outranking the walk kicks it.
 
 #include <filesystem>
 #include <memory>
@@ -33,7 +34,7 @@ namespace kestrel::module::skill::test {
     struct KickOutcome {
         Eigen::Vector2d moved = Eigen::Vector2d::Zero();  ///< (m) ball travel in the torso frame at the kick
         bool fell             = false;                    ///< the torso tipped past 45 deg at any time
-        bool kicked           = false;                    ///< the Kick task finished
+        bool kicked           = false;                    ///< the Kick skill started a kick ("kicking with" logged)
     };
 
     /// Stands (a walk task at zero velocity), puts the ball in place at 1.5 s and emits the kick task.
@@ -64,6 +65,23 @@ namespace kestrel::module::skill::test {
         bool placed_ = false;
     };
 
+    /// The kick's stack on a stepped plant over `world`: Director, Simulator, SensorFilter, Servos, Walk and Kick,
+    /// each module's config read from its own folder.
+    inline void install_kick_stack(PowerPlant& plant, sim::World& world) {
+        const std::filesystem::path source(KESTREL_SOURCE_DIR);
+        auto& configuration = plant.extension<ConfigurationService>();
+        configuration.set_layers(ConfigurationLayers{{}, "", "", "", std::chrono::milliseconds(200)});
+        configuration.set_search_path({source / "module/platform/Simulator/config",
+                                       source / "module/input/SensorFilter/config",
+                                       source / "module/skill/Walk/config"});
+        plant.install<director::Director>();
+        plant.install<platform::Simulator>(world, 0, nullptr);
+        plant.install<input::SensorFilter>();
+        plant.install<actuation::Servos>();
+        plant.install<Walk>();
+        plant.install<Kick>();
+    }
+
     inline KickOutcome kick_from(const Placement& p) {
         sim::WorldDescription w;
         w.robot = sim::nugus_robot();
@@ -71,21 +89,9 @@ namespace kestrel::module::skill::test {
         w.ball_position = Eigen::Vector3d(3.0, 2.5, w.ball.radius);
         sim::World world(w);
 
-        const std::filesystem::path source(KESTREL_SOURCE_DIR);
-        const std::vector<std::filesystem::path> configs{source / "module/platform/Simulator/config",
-                                                         source / "module/input/SensorFilter/config",
-                                                         source / "module/skill/Walk/config"};
         PowerPlant plant(PowerPlant::stepped());
-        auto& configuration = plant.extension<ConfigurationService>();
-        configuration.set_layers(ConfigurationLayers{configs.front(), "", "", "", std::chrono::milliseconds(200)});
-        configuration.set_search_path(configs);
+        install_kick_stack(plant, world);
         bool kicked = false;
-        plant.install<director::Director>();
-        plant.install<platform::Simulator>(world, 0, nullptr);
-        plant.install<input::SensorFilter>();
-        plant.install<actuation::Servos>();
-        plant.install<Walk>();
-        plant.install<Kick>();
         plant.install<KickPlay>(world, p, kicked);
         plant.start();
         platform::Lockstep lockstep(world);

@@ -8,14 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "Kick.hpp"
-#include "Lockstep.hpp"
-#include "SensorFilter.hpp"
-#include "Servos.hpp"
-#include "Simulator.hpp"
-#include "Walk.hpp"
-#include "kestrel/director/Director.hpp"
-#include "kestrel/framework/Configuration.hpp"
+#include "KickScenario.hpp"
 #include "kestrel/message/behaviour.hpp"
 #include "kestrel/message/motion.hpp"
 #include "kestrel/message/platform.hpp"
@@ -76,14 +69,6 @@ namespace kestrel::module::skill {
             bool swung_   = false;
         };
 
-        /// each module's config is read from its own folder
-        std::vector<std::filesystem::path> config_search_path() {
-            const std::filesystem::path source(KESTREL_SOURCE_DIR);
-            return {source / "module/platform/Simulator/config",
-                    source / "module/input/SensorFilter/config",
-                    source / "module/skill/Walk/config"};
-        }
-
         std::size_t index_of(const std::vector<std::string>& events, const std::string& e, std::size_t from = 0) {
             for (std::size_t i = from; i < events.size(); ++i) {
                 if (events[i] == e) {
@@ -102,15 +87,7 @@ namespace kestrel::module::skill {
 
             std::vector<std::string> events;
             PowerPlant plant(PowerPlant::stepped());
-            auto& configuration = plant.extension<ConfigurationService>();
-            configuration.set_layers(ConfigurationLayers{config_search_path().front(), "", "", "", 200ms});
-            configuration.set_search_path(config_search_path());
-            plant.install<director::Director>();
-            plant.install<platform::Simulator>(world, 0, nullptr);
-            plant.install<input::SensorFilter>();
-            plant.install<actuation::Servos>();
-            plant.install<Walk>();
-            plant.install<Kick>();
+            test::install_kick_stack(plant, world);
             plant.install<Play>(events);
             plant.start();
             platform::Lockstep lockstep(world);
