@@ -22,8 +22,7 @@ namespace kestrel::module::skill {
         std::vector<double> joints = std::vector<double>(nugus::SERVO_COUNT, 0.0);  ///< rad, latest encoders
         std::optional<script::Timeline> timeline;
         Clock::time_point start{};
-        Eigen::Vector3d rBTt = Eigen::Vector3d::Zero();  ///< the ball of the kick being (or last) played
-        bool started         = false;
+        std::optional<Eigen::Vector3d> rBTt;  ///< the ball of the kick being (or last) played
     };
 
     Kick::Kick(Environment environment) : BehaviourReactor(std::move(environment)), state_(std::make_shared<State>()) {
@@ -46,14 +45,13 @@ namespace kestrel::module::skill {
                 }
                 // a new ball position is a new kick; the same kick re-emitted by its parent plays on (or stays
                 // Done once played)
-                const bool same = s.started && task.rBTt == s.rBTt;
-                if (!(reason == RunReason::NEW_TASK && !same) && !s.timeline) {
+                const bool new_kick = reason == RunReason::NEW_TASK && s.rBTt != task.rBTt;
+                if (!new_kick && !s.timeline) {
                     emit<Task>(std::make_unique<director::Done>());
                     return;
                 }
-                if (reason == RunReason::NEW_TASK && !same) {
-                    s.rBTt    = task.rBTt;
-                    s.started = true;
+                if (new_kick) {
+                    s.rBTt = task.rBTt;
                     // the foot on the ball's side kicks; the script starts from where the joints are
                     std::array<std::string_view, nugus::SERVO_COUNT> names{};
                     for (std::size_t i = 0; i < names.size(); ++i) {
