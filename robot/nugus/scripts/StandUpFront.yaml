@@ -6,8 +6,9 @@
 # back over the feet (-1.6 -> -1.24, arms a little behind), the hips open to StandUpBack's squat (hips -1.8, knees
 # 2.7, ankles -1.2) and it rises through a half squat to the Stand pose. The first four frames and the poses were
 # set by hand in the simulator; the crouch and rise frames' times and angles come from a seeded random search
-# (module/skill/GetUp/tools/frontsearch.py 1 30 1 20, scored by getup_trial on seeds 1-20: 20 of 20, and 40 of 40
-# on seeds 21-60; the hand-set script stood 19 and 37). skill/GetUp plays it when the robot lies on its front.
+# (module/skill/GetUp/tools/frontsearch.py 1 30 1 20, scored by getup_trial on seeds 1-20: 20 of 20, and 80 of 80
+# on seeds 21-100; the hand-set script stood 19 of 1-20 and 37 of 21-60). skill/GetUp plays it when the robot lies
+# on its front.
 frames:
   - duration: 0.60
     targets:
