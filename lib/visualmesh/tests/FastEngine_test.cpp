@@ -155,6 +155,15 @@ namespace kestrel::visualmesh {
             expect_matches_reference(model, f.points, image);
         }
 
+        /// non-zero biases in every layer (random_model leaves them 0), drawn in layer order from `rng`
+        void randomise_biases(Model& model, std::mt19937& rng) {
+            for (Layer& layer : model.layers) {
+                for (float& b : layer.biases) {
+                    b = std::uniform_real_distribution<float>(-0.5F, 0.5F)(rng);
+                }
+            }
+        }
+
         TEST(FastEngine, EveryActivationWidthAndPointwiseLayerMatchesReference) {
             const Frame f     = make_frame(MeshModel::RING6, 6.0);
             const auto pixels = test_image(640, 480, 4, 12);
@@ -170,11 +179,7 @@ namespace kestrel::visualmesh {
             // a pointwise dense layer in the middle
             model.layers[5].gather = false;
             model.layers[5].weights.resize(64 * 12);
-            for (Layer& layer : model.layers) {
-                for (float& b : layer.biases) {
-                    b = std::uniform_real_distribution<float>(-0.5F, 0.5F)(rng);
-                }
-            }
+            randomise_biases(model, rng);
             ASSERT_EQ(validate(model), "");
             expect_matches_reference(model, f.points, image);
             model.layers.back().activation = Activation::SOFTMAX;
@@ -201,11 +206,7 @@ namespace kestrel::visualmesh {
             std::mt19937 rng(104);
             const MeshSetParams mesh{BALL, 0.4, 0.6, 6.0, 0.25, 7.0, MeshModel::RING6};
             Model model = random_model(mesh, CLASSES, {4, 8, 5, 16, 8, 5}, Activation::SELU, Activation::SOFTMAX, rng);
-            for (Layer& layer : model.layers) {
-                for (float& b : layer.biases) {
-                    b = std::uniform_real_distribution<float>(-0.5F, 0.5F)(rng);
-                }
-            }
+            randomise_biases(model, rng);
             ASSERT_EQ(validate(model), "");
             ASSERT_EQ((f.points.size() + 1) % 2, 1)
                 << f.points.size() << " points: choose a distance for an odd row count";
