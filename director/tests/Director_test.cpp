@@ -4,11 +4,11 @@
 #include "kestrel/director/Director.hpp"
 
 #include <functional>
-#include <sstream>
 
 #include <gtest/gtest.h>
 
 #include "kestrel/director/Behaviour.hpp"
+#include "kestrel/framework/Harness.hpp"
 #include "kestrel/framework/LogLevel.hpp"
 
 namespace kestrel::director {
@@ -16,17 +16,6 @@ namespace kestrel::director {
 
         using namespace std::chrono_literals;
         using Events = std::vector<std::string>;
-
-        std::string diff(const Events& expected, const Events& actual) {
-            std::ostringstream os;
-            os << "\n  #  expected | actual\n";
-            for (std::size_t i = 0; i < std::max(expected.size(), actual.size()); ++i) {
-                const std::string e = i < expected.size() ? expected[i] : "<none>";
-                const std::string a = i < actual.size() ? actual[i] : "<none>";
-                os << (e == a ? "   " : " ! ") << i << " " << e << " | " << a << "\n";
-            }
-            return os.str();
-        }
 
         /// Records log messages (to assert bad-use errors).
         class LogRecorder : public Reactor {
@@ -68,7 +57,7 @@ namespace kestrel::director {
             void emit(T value) {
                 plant.emit(std::make_unique<T>(std::move(value)));
             }
-            void expect(const Events& expected) const { EXPECT_EQ(expected, events) << diff(expected, events); }
+            void expect(const Events& expected) const { EXPECT_TRUE(testing::events_equal(expected, events)); }
             bool logged(const std::string& part) const {
                 return std::any_of(
                     logs.begin(), logs.end(), [&](const std::string& m) { return m.find(part) != m.npos; });

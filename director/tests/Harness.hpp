@@ -2,17 +2,18 @@
 // Test harness for the solver: a one-thread "plant" with a FIFO run queue, a fake clock and an event log.
 #pragma once
 
+#include <algorithm>
 #include <deque>
 #include <functional>
 #include <map>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "kestrel/director/Solver.hpp"
+#include "kestrel/framework/Harness.hpp"
 
 namespace kestrel::director::test {
 
@@ -260,21 +261,9 @@ namespace kestrel::director::test {
         return it != uses_at_creation.end() ? it->second : h.solver.uses(provider, h.type(type));
     }
 
-    /// Readable diff of two event lists.
-    inline std::string diff(const std::vector<std::string>& expected, const std::vector<std::string>& actual) {
-        std::ostringstream os;
-        os << "\n  #  expected | actual\n";
-        for (std::size_t i = 0; i < std::max(expected.size(), actual.size()); ++i) {
-            const std::string e = i < expected.size() ? expected[i] : "<none>";
-            const std::string a = i < actual.size() ? actual[i] : "<none>";
-            os << (e == a ? "   " : " ! ") << i << " " << e << " | " << a << "\n";
-        }
-        return os.str();
-    }
-
     /// Asserts the exact event order, printing a readable diff on failure.
     inline void expect_events(const Harness& h, const std::vector<std::string>& expected) {
-        EXPECT_EQ(expected, h.events) << diff(expected, h.events);
+        EXPECT_TRUE(kestrel::testing::events_equal(expected, h.events));
     }
 
 }  // namespace kestrel::director::test

@@ -6,30 +6,74 @@
 
 namespace kestrel::testing {
 
-    std::string diff(const std::vector<std::string>& expected, const std::vector<std::string>& actual) {
-        // longest common subsequence table, then walk it to print the edit script
-        const std::size_t n = expected.size();
-        const std::size_t m = actual.size();
-        std::vector<std::vector<std::size_t>> lcs(n + 1, std::vector<std::size_t>(m + 1, 0));
-        for (std::size_t i = n; i-- > 0;) {
-            for (std::size_t j = m; j-- > 0;) {
-                lcs[i][j] = expected[i] == actual[j] ? lcs[i + 1][j + 1] + 1 : std::max(lcs[i + 1][j], lcs[i][j + 1]);
+    namespace {
+
+        /// One line of an edit script: kept (' '), only expected ('-') or only actual ('+').
+        struct Edit {
+            char op;
+            const std::string* line;
+        };
+
+        /// The shortest edit script from expected to actual (longest common subsequence).
+        std::vector<Edit> edit_script(const std::vector<std::string>& expected,
+                                      const std::vector<std::string>& actual) {
+            // lcs[i][j]: length of the longest common subsequence of expected[i..] and actual[j..]
+            const std::size_t n = expected.size();
+            const std::size_t m = actual.size();
+            std::vector<std::vector<std::size_t>> lcs(n + 1, std::vector<std::size_t>(m + 1, 0));
+            for (std::size_t i = n; i-- > 0;) {
+                for (std::size_t j = m; j-- > 0;) {
+                    lcs[i][j] =
+                        expected[i] == actual[j] ? lcs[i + 1][j + 1] + 1 : std::max(lcs[i + 1][j], lcs[i][j + 1]);
+                }
             }
+            // walk the table from the front; on a tie an actual-only line goes first
+            std::vector<Edit> edits;
+            std::size_t i = 0;
+            std::size_t j = 0;
+            while (i < n || j < m) {
+                if (i < n && j < m && expected[i] == actual[j]) {
+                    edits.push_back({' ', &expected[i++]});
+                    ++j;
+                } else if (j < m && (i == n || lcs[i][j + 1] >= lcs[i + 1][j])) {
+                    edits.push_back({'+', &actual[j++]});
+                } else {
+                    edits.push_back({'-', &expected[i++]});
+                }
+            }
+            return edits;
         }
+
+        std::string quoted_or_end(const std::vector<std::string>& lines, std::size_t index) {
+            return index < lines.size() ? '"' + lines[index] + '"' : std::string("nothing (the list ends)");
+        }
+
+    }  // namespace
+
+    std::string diff(const std::vector<std::string>& expected, const std::vector<std::string>& actual) {
         std::ostringstream out;
-        std::size_t i = 0;
-        std::size_t j = 0;
-        while (i < n || j < m) {
-            if (i < n && j < m && expected[i] == actual[j]) {
-                out << "  " << expected[i++] << '\n';
-                ++j;
-            } else if (j < m && (i == n || lcs[i][j + 1] >= lcs[i + 1][j])) {
-                out << "+ " << actual[j++] << '\n';
-            } else {
-                out << "- " << expected[i++] << '\n';
-            }
+        for (const Edit& e : edit_script(expected, actual)) {
+            out << e.op << ' ' << *e.line << '\n';
         }
         return out.str();
+    }
+
+    ::testing::AssertionResult events_equal(const std::vector<std::string>& expected,
+                                            const std::vector<std::string>& actual) {
+        if (expected == actual) {
+            return ::testing::AssertionSuccess();
+        }
+        // where the lists part, how many lines each side lacks, then the whole diff
+        const auto first = static_cast<std::size_t>(
+            std::mismatch(expected.begin(), expected.end(), actual.begin(), actual.end()).first - expected.begin());
+        const std::vector<Edit> edits = edit_script(expected, actual);
+        const auto missing = std::count_if(edits.begin(), edits.end(), [](const Edit& e) { return e.op == '-'; });
+        const auto extra   = std::count_if(edits.begin(), edits.end(), [](const Edit& e) { return e.op == '+'; });
+        return ::testing::AssertionFailure()
+               << "event lists differ from line " << first + 1 << ": expected " << quoted_or_end(expected, first)
+               << ", got " << quoted_or_end(actual, first) << "; " << missing << " missing, " << extra
+               << " extra (- expected only, + actual only):\n"
+               << diff(expected, actual);
     }
 
     Harness::Harness(Clock::time_point start)
@@ -45,13 +89,7 @@ namespace kestrel::testing {
     }
 
     ::testing::AssertionResult Harness::expect(const std::vector<std::string>& expected) const {
-        const auto actual = lines();
-        if (actual == expected) {
-            return ::testing::AssertionSuccess();
-        }
-        return ::testing::AssertionFailure() << "recorded events differ from the expected ones "
-                                             << "(- expected only, + recorded only):\n"
-                                             << diff(expected, actual);
+        return events_equal(expected, lines());
     }
 
     ::testing::AssertionResult Harness::expect_within(const std::vector<std::string>& expected,
@@ -68,12 +106,10 @@ namespace kestrel::testing {
             plant_.advance_to(*next);
         }
         if (events().size() < expected.size()) {
-            const auto actual = lines();
             return ::testing::AssertionFailure()
                    << "timed out after " << std::chrono::duration<double>(timeout).count() << " s of plant time with "
-                   << actual.size() << " of " << expected.size() << " expected events "
-                   << "(- expected only, + recorded only):\n"
-                   << diff(expected, actual);
+                   << events().size() << " of " << expected.size() << " expected events; "
+                   << events_equal(expected, lines()).message();
         }
         return expect(expected);
     }

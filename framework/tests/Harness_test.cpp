@@ -86,3 +86,28 @@ TEST(Harness, DiffMarksInsertionsAndDeletions) {
     EXPECT_EQ(kestrel::testing::diff({"a", "b", "c"}, {"a", "x", "c", "d"}), "  a\n+ x\n- b\n  c\n+ d\n");
     EXPECT_EQ(kestrel::testing::diff({}, {}), "");
 }
+
+TEST(Harness, EventsEqualNamesTheFirstDifferenceAndCountsMissingAndExtraEvents) {
+    using kestrel::testing::events_equal;
+    EXPECT_TRUE(events_equal({"a", "b"}, {"a", "b"}));
+    EXPECT_TRUE(events_equal({}, {}));
+
+    // a changed line and one more at the end: the message leads with where they part, then the diff
+    const auto changed = events_equal({"a", "b", "c"}, {"a", "x", "c", "d"});
+    ASSERT_FALSE(changed);
+    EXPECT_EQ(std::string(changed.message()),
+              "event lists differ from line 2: expected \"b\", got \"x\"; 1 missing, 2 extra "
+              "(- expected only, + actual only):\n  a\n+ x\n- b\n  c\n+ d\n");
+
+    // one side ends first
+    const auto missing = events_equal({"a", "b"}, {"a"});
+    ASSERT_FALSE(missing);
+    EXPECT_EQ(std::string(missing.message()),
+              "event lists differ from line 2: expected \"b\", got nothing (the list ends); 1 missing, 0 extra "
+              "(- expected only, + actual only):\n  a\n- b\n");
+    const auto extra = events_equal({}, {"a"});
+    ASSERT_FALSE(extra);
+    EXPECT_EQ(std::string(extra.message()),
+              "event lists differ from line 1: expected nothing (the list ends), got \"a\"; 0 missing, 1 extra "
+              "(- expected only, + actual only):\n+ a\n");
+}

@@ -28,6 +28,12 @@ namespace kestrel::testing {
     /// Readable line diff of expected vs actual: "  same", "- only expected", "+ only actual" (LCS based).
     [[nodiscard]] std::string diff(const std::vector<std::string>& expected, const std::vector<std::string>& actual);
 
+    /// Success when the event lists are equal; otherwise a failure whose message names the first differing line
+    /// (1-based, with both sides), counts the missing (expected only) and extra (actual only) events and ends with
+    /// diff(). The one comparison every reactor test of an event list uses: `EXPECT_TRUE(events_equal(want, got))`.
+    [[nodiscard]] ::testing::AssertionResult events_equal(const std::vector<std::string>& expected,
+                                                          const std::vector<std::string>& actual);
+
     /// Test harness for modules: a one-thread stepped plant on a simulated clock that records chosen emits.
     ///
     /// ```cpp
@@ -86,7 +92,7 @@ namespace kestrel::testing {
         [[nodiscard]] std::vector<std::string> lines() const;
         void clear() { recorder_->events.clear(); }
 
-        /// The recorded lines equal `expected`; otherwise fails with a diff.
+        /// The recorded lines equal `expected`; otherwise fails like events_equal().
         [[nodiscard]] ::testing::AssertionResult expect(const std::vector<std::string>& expected) const;
         /// Advances the clock timer by timer until as many events as expected were recorded or `timeout` of plant
         /// time passed, then compares like expect(); on a timeout the failure says so, with the diff.
