@@ -13,12 +13,18 @@ namespace kestrel::filter {
     }                                     // namespace
 
     SensorFusion::SensorFusion(const SensorFusionConfig& config)
-        : config_(config), mahony_(config.mahony), yaw_(config.yaw), foot_down_(config.foot_down), fall_(config.fall) {}
+        : config_(config),
+          mahony_(config.mahony),
+          yaw_(config.yaw),
+          foot_down_(config.foot_down),
+          fall_(config.fall),
+          stability_(config.stability) {}
 
     void SensorFusion::reset() {
         mahony_.reset();
         foot_down_.reset();
         fall_.reset();
+        stability_.reset();
         velocity_.setZero();
         started_     = false;
         disagreeing_ = 0.0;
@@ -69,6 +75,13 @@ namespace kestrel::filter {
         const bool fallen             = balance != Balance::UPRIGHT;
 
         foot_down_.update(in.dt, in.foot_load, in.Htl, in.Htr);
+        // measured, not claimed: upright, on both feet and still for a while is standing
+        stability_.update(in.dt,
+                          balance,
+                          FallDetector::tilt(Rwt_imu),
+                          in.gyroscope.norm(),
+                          foot_down_.left_down(),
+                          foot_down_.right_down());
 
         if (!started_) {
             // first tick: anchor on the lower sole, the torso above the origin, heading zero

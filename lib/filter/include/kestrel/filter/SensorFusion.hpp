@@ -10,6 +10,7 @@
 #include "kestrel/filter/FallDetector.hpp"
 #include "kestrel/filter/FootDown.hpp"
 #include "kestrel/filter/MahonyFilter.hpp"
+#include "kestrel/filter/StabilityEstimator.hpp"
 #include "kestrel/filter/YawFilter.hpp"
 
 namespace kestrel::filter {
@@ -20,6 +21,7 @@ namespace kestrel::filter {
         YawFilterConfig yaw{};
         FootDownConfig foot_down{};
         FallDetectorConfig fall{};
+        StabilityConfig stability{};
         /// s, time constants of the velocity low-pass (x, y); state_estimation.md 1.4
         Eigen::Vector2d velocity_time_constant{0.05, 0.05};
         /// rad: at rest, an accelerometer this far from the estimated "up" re-seeds roll and pitch from gravity
@@ -42,7 +44,8 @@ namespace kestrel::filter {
     };
 
     /// The sensor filter's algorithm (state_estimation.md 1): foot-down, Mahony roll/pitch, yaw fusion,
-    /// anchor-point odometry, fall detection, velocity. The module around it only converts messages.
+    /// anchor-point odometry, fall detection, the measured stance, velocity. The module around it only converts
+    /// messages.
     class SensorFusion {
     public:
         explicit SensorFusion(const SensorFusionConfig& config = {});
@@ -63,6 +66,8 @@ namespace kestrel::filter {
         [[nodiscard]] bool left_down() const { return foot_down_.left_down(); }
         [[nodiscard]] bool right_down() const { return foot_down_.right_down(); }
         [[nodiscard]] Balance balance() const { return fall_.state(); }
+        /// The measured stance (StabilityEstimator): falls, and whether the robot stands still on both feet.
+        [[nodiscard]] Stance stance() const { return stability_.stance(); }
         /// Raw Mahony attitude (gyro yaw, not fused).
         [[nodiscard]] const Eigen::Quaterniond& attitude() const { return mahony_.Rwt(); }
         [[nodiscard]] const SensorFusionConfig& config() const { return config_; }
@@ -73,6 +78,7 @@ namespace kestrel::filter {
         YawFilter yaw_;
         FootDownDetector foot_down_;
         FallDetector fall_;
+        StabilityEstimator stability_;
         AnchorOdometry odometry_;
         Eigen::Vector3d velocity_          = Eigen::Vector3d::Zero();
         Eigen::Vector3d previous_position_ = Eigen::Vector3d::Zero();
