@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <deque>
+#include <limits>
 #include <random>
 
 #include <mujoco/mujoco.h>
@@ -35,6 +37,39 @@ namespace kestrel::sim {
                 return 0.0;
             }
             return std::normal_distribution<double>(0.0, sigma)(rng);
+        }
+
+        /// what makes one robot differ from the nominal one, drawn once from the seed
+        struct Robot {
+            Eigen::Vector3d accelerometer_bias = Eigen::Vector3d::Zero();  ///< m/s^2
+            Eigen::Vector3d gyroscope_bias     = Eigen::Vector3d::Zero();  ///< rad/s
+            std::array<double, 8> touch_scale{1, 1, 1, 1, 1, 1, 1, 1};
+            std::vector<double> servo_strength;  ///< (servos) factor on kp, kd and the torque limit
+            std::vector<double> encoder;         ///< (servos) rad, the last reading through the gear play; NaN: none
+        };
+        std::vector<Robot> robots;
+
+        /// the whole world's state at one physics step, for readings that arrive late
+        struct Snapshot {
+            double time = -1.0;  ///< s; < 0 = empty
+            std::vector<double> qpos, qvel, sensordata;
+        };
+        std::vector<Snapshot> history;  ///< ring buffer, `next` is the oldest
+        std::size_t next = 0;
+
+        /// a servo target on its way down the bus
+        struct Command {
+            double time = 0.0;  ///< s, when it reaches the servo
+            int robot   = 0;
+            int servo   = 0;
+            ServoTarget target;
+        };
+        std::deque<Command> commands;  ///< in order of time
+
+        void forget_history() {
+            for (auto& h : history) {
+                h.time = -1.0;
+            }
         }
     };
 
@@ -142,7 +177,70 @@ namespace kestrel::sim {
                 }
             }
         }
+        draw_variations();
         reset();
+    }
+
+    void World::draw_variations() {
+        // one stream for the robots themselves, apart from the noise stream, so reset() keeps the same robots
+        const auto& n = description_.noise;
+        std::mt19937_64 rng(description_.seed ^ 0x9e3779b97f4a7c15ULL);
+        auto factor = [&rng](double variation) {
+            return variation > 0.0 ? 1.0 + std::uniform_real_distribution<double>(-variation, variation)(rng) : 1.0;
+        };
+        auto gaussian = [&rng](double sigma) {
+            return sigma > 0.0 ? std::normal_distribution<double>(0.0, sigma)(rng) : 0.0;
+        };
+        for (std::size_t i = 0; i < robots_.size(); ++i) {
+            const RobotIndex& r = robots_[i];
+            Noise::Robot v;
+            for (int a = 0; a < 3; ++a) {
+                v.accelerometer_bias[a] = gaussian(n.accelerometer_bias);
+                v.gyroscope_bias[a]     = gaussian(n.gyroscope_bias);
+            }
+            for (double& scale : v.touch_scale) {
+                scale = std::max(0.0, 1.0 + gaussian(n.foot_touch_scale));
+            }
+            // every link of this robot: mass and inertia together, so the link keeps its shape
+            for (int b = 0; b < model_->nbody; ++b) {
+                if (model_->body_rootid[b] == r.root_body) {
+                    const double f = factor(n.mass_variation);
+                    model_->body_mass[b] *= f;
+                    for (int k = 0; k < 3; ++k) {
+                        model_->body_inertia[3 * b + k] *= f;
+                    }
+                }
+            }
+            // one sliding friction factor for the robot's geoms (its soles on this turf)
+            const double friction = factor(n.friction_variation);
+            for (int g = 0; g < model_->ngeom; ++g) {
+                if (model_->body_rootid[model_->geom_bodyid[g]] == r.root_body) {
+                    model_->geom_friction[3 * g] *= friction;
+                }
+            }
+            // each servo's strength: gains in apply_servo, the torque limit here
+            for (const int a : r.actuator) {
+                const double f = factor(n.servo_variation);
+                v.servo_strength.push_back(f);
+                model_->actuator_forcerange[2 * a] *= f;
+                model_->actuator_forcerange[2 * a + 1] *= f;
+            }
+            v.encoder.assign(r.qpos.size(), std::numeric_limits<double>::quiet_NaN());
+            noise_->robots.push_back(std::move(v));
+        }
+        // masses changed: MuJoCo's derived constants (subtree masses, inverse weights) follow
+        mj_setConst(model_, data_);
+
+        // a ring of whole-world states long enough for the sensor latency
+        if (n.sensor_latency > 0.0) {
+            const auto steps = static_cast<std::size_t>(std::ceil(n.sensor_latency / description_.timestep - 1e-9));
+            noise_->history.resize(steps + 2);
+            for (auto& h : noise_->history) {
+                h.qpos.resize(static_cast<std::size_t>(model_->nq));
+                h.qvel.resize(static_cast<std::size_t>(model_->nv));
+                h.sensordata.resize(static_cast<std::size_t>(model_->nsensordata));
+            }
+        }
     }
 
     World::~World() {
@@ -174,22 +272,57 @@ namespace kestrel::sim {
     }
 
     void World::step(int steps) {
+        auto& history = noise_->history;
         for (int i = 0; i < steps; ++i) {
+            // servo targets whose bus delay has passed reach the servos
+            auto& commands = noise_->commands;
+            while (!commands.empty() && commands.front().time <= data_->time + 1e-9) {
+                const Noise::Command& c = commands.front();
+                apply_servo(c.robot, c.servo, c.target);
+                commands.pop_front();
+            }
+            if (history.empty()) {
+                mj_step(model_, data_);
+                continue;
+            }
+            // keep this step's state for late readings: positions before the step, and the sensors the step
+            // computes from them
+            Noise::Snapshot& h = history[noise_->next];
+            noise_->next       = (noise_->next + 1) % history.size();
+            h.time             = data_->time;
+            std::copy_n(data_->qpos, model_->nq, h.qpos.begin());
+            std::copy_n(data_->qvel, model_->nv, h.qvel.begin());
             mj_step(model_, data_);
+            std::copy_n(data_->sensordata, model_->nsensordata, h.sensordata.begin());
         }
         dirty_ = true;
     }
 
     void World::set_servo(int robot, int servo, const ServoTarget& target) {
+        // out_of_range for a robot or servo the world does not have, before anything is queued
+        static_cast<void>(robots_.at(static_cast<std::size_t>(robot)).actuator.at(static_cast<std::size_t>(servo)));
+        ServoTarget t = target;
+        t.position += noise_->gaussian(description_.noise.servo_target);
+        // the command travels down the bus first
+        if (description_.noise.control_latency > 0.0) {
+            noise_->commands.push_back({data_->time + description_.noise.control_latency, robot, servo, t});
+            return;
+        }
+        apply_servo(robot, servo, t);
+    }
+
+    void World::apply_servo(int robot, int servo, const ServoTarget& target) {
         const auto& r = robots_.at(static_cast<std::size_t>(robot));
         const auto& p = description_.robot.servos.at(static_cast<std::size_t>(servo)).parameters;
         const int a   = r.actuator[static_cast<std::size_t>(servo)];
+        const double strength =
+            noise_->robots[static_cast<std::size_t>(robot)].servo_strength[static_cast<std::size_t>(servo)];
         // gain scales the PD; torque off zeroes it so only passive damping and friction act
-        const double gain                         = target.torque_enabled ? std::clamp(target.gain, 0.0, 1.0) : 0.0;
+        const double gain = target.torque_enabled ? std::clamp(target.gain, 0.0, 1.0) * strength : 0.0;
         model_->actuator_gainprm[a * mjNGAIN]     = gain * p.kp;
         model_->actuator_biasprm[a * mjNBIAS + 1] = -gain * p.kp;
         model_->actuator_biasprm[a * mjNBIAS + 2] = -gain * p.kd;
-        data_->ctrl[a]                            = target.position + noise_->gaussian(description_.noise.servo_target);
+        data_->ctrl[a]                            = target.position;
     }
 
     void World::set_servo_positions(int robot, std::span<const double> positions) {
@@ -206,21 +339,48 @@ namespace kestrel::sim {
         sync();
         const auto& r = robots_.at(static_cast<std::size_t>(robot));
         const auto& n = description_.noise;
+        auto& v       = noise_->robots[static_cast<std::size_t>(robot)];
+
+        // the state the reading describes: sensor_latency ago when the world has stepped that long since the last
+        // teleport, else now
+        const double* qpos   = data_->qpos;
+        const double* qvel   = data_->qvel;
+        const double* sensor = data_->sensordata;
+        if (!noise_->history.empty()) {
+            const double wanted             = data_->time - n.sensor_latency + 1e-9;
+            const Noise::Snapshot* snapshot = nullptr;
+            for (const auto& h : noise_->history) {
+                if (h.time >= 0.0 && h.time <= wanted && (snapshot == nullptr || h.time > snapshot->time)) {
+                    snapshot = &h;
+                }
+            }
+            if (snapshot != nullptr) {
+                qpos   = snapshot->qpos.data();
+                qvel   = snapshot->qvel.data();
+                sensor = snapshot->sensordata.data();
+            }
+        }
+
         RawSensors s;
         s.time = data_->time;
         for (int i = 0; i < 3; ++i) {
-            s.accelerometer[i] = data_->sensordata[r.accel_adr + i] + noise_->gaussian(n.accelerometer);
-            s.gyroscope[i]     = data_->sensordata[r.gyro_adr + i] + noise_->gaussian(n.gyroscope);
+            s.accelerometer[i] = sensor[r.accel_adr + i] + v.accelerometer_bias[i] + noise_->gaussian(n.accelerometer);
+            s.gyroscope[i]     = sensor[r.gyro_adr + i] + v.gyroscope_bias[i] + noise_->gaussian(n.gyroscope);
         }
-        // encoders count whole steps of their resolution
+        // encoders: the gear play's dead band, white noise, then whole steps of the resolution
         const double resolution = description_.robot.encoder_resolution;
+        const double play       = 0.5 * n.joint_backlash;
         for (std::size_t j = 0; j < r.qpos.size(); ++j) {
-            const double q = data_->qpos[r.qpos[j]] + noise_->gaussian(n.joint_position);
-            s.joint_position.push_back(resolution > 0.0 ? std::round(q / resolution) * resolution : q);
-            s.joint_velocity.push_back(data_->qvel[r.dof[j]] + noise_->gaussian(n.joint_velocity));
+            const double q       = qpos[r.qpos[j]];
+            double& seen         = v.encoder[j];
+            seen                 = std::isnan(seen) ? q : std::clamp(seen, q - play, q + play);
+            const double reading = seen + noise_->gaussian(n.joint_position);
+            s.joint_position.push_back(resolution > 0.0 ? std::round(reading / resolution) * resolution : reading);
+            s.joint_velocity.push_back(qvel[r.dof[j]] + noise_->gaussian(n.joint_velocity));
         }
+        // load cells: a gain error each, white noise, never below zero
         for (std::size_t t = 0; t < 8; ++t) {
-            s.foot_touch[t] = data_->sensordata[r.touch_adr[t]];
+            s.foot_touch[t] = std::max(0.0, sensor[r.touch_adr[t]] * v.touch_scale[t] + noise_->gaussian(n.foot_touch));
         }
         return s;
     }
@@ -297,6 +457,11 @@ namespace kestrel::sim {
             throw Error("place_robot: expected " + std::to_string(r.qpos.size()) + " joint angles, got " +
                         std::to_string(joints.size()));
         }
+        // a teleport is no motion: no late reading or command in flight describes the new state
+        noise_->forget_history();
+        std::erase_if(noise_->commands, [robot](const Noise::Command& c) { return c.robot == robot; });
+        auto& encoder = noise_->robots[static_cast<std::size_t>(robot)].encoder;
+        std::fill(encoder.begin(), encoder.end(), std::numeric_limits<double>::quiet_NaN());
         // free joint: position then quaternion (w, x, y, z); everything at rest
         const Eigen::Quaterniond q(Hft.linear());
         double* qpos = data_->qpos + r.root_qpos;
@@ -344,12 +509,10 @@ namespace kestrel::sim {
         Hft.translation()     = Eigen::Vector3d(pose.x(), pose.y(), 1.0);
         apply_placement(robot, Hft, joints);
         level_on_ground(robot, pose.head<2>());
-        // hold the pose it was placed in
-        if (!joints.empty()) {
-            set_servo_positions(robot, joints);
-        } else {
-            const std::vector<double> zero(robots_[static_cast<std::size_t>(robot)].qpos.size(), 0.0);
-            set_servo_positions(robot, zero);
+        // hold the pose it was placed in, from now on (a placement is not a command down the bus)
+        const std::size_t servos = robots_[static_cast<std::size_t>(robot)].qpos.size();
+        for (std::size_t j = 0; j < servos; ++j) {
+            apply_servo(robot, static_cast<int>(j), ServoTarget{joints.empty() ? 0.0 : joints[j], 1.0, true});
         }
     }
 
@@ -374,6 +537,8 @@ namespace kestrel::sim {
         // fresh data, nominal gains, the described placements, and the noise stream from its seed
         mj_resetData(model_, data_);
         noise_->rng.seed(description_.seed);
+        noise_->commands.clear();
+        noise_->next = 0;
         for (int i = 0; i < robot_count(); ++i) {
             const auto& p = description_.robots[static_cast<std::size_t>(i)];
             place_robot(i, p.pose, p.joints);

@@ -18,10 +18,20 @@ namespace kestrel::sim {
 
     void read(config::Reader& r, NoiseDescription& n) {
         r.field("accelerometer", n.accelerometer, config::Range{0.0, 10.0}, "m/s^2")
+            .field("accelerometer_bias", n.accelerometer_bias, config::Range{0.0, 5.0}, "m/s^2")
             .field("gyroscope", n.gyroscope, config::Range{0.0, 10.0}, "rad/s")
+            .field("gyroscope_bias", n.gyroscope_bias, config::Range{0.0, 1.0}, "rad/s")
             .field("joint_position", n.joint_position, config::Range{0.0, 1.0}, "rad")
+            .field("joint_backlash", n.joint_backlash, config::Range{0.0, 0.1}, "rad")
             .field("joint_velocity", n.joint_velocity, config::Range{0.0, 10.0}, "rad/s")
-            .field("servo_target", n.servo_target, config::Range{0.0, 1.0}, "rad");
+            .field("foot_touch", n.foot_touch, config::Range{0.0, 100.0}, "N")
+            .field("foot_touch_scale", n.foot_touch_scale, config::Range{0.0, 0.5})
+            .field("servo_target", n.servo_target, config::Range{0.0, 1.0}, "rad")
+            .field("sensor_latency", n.sensor_latency, config::Range{0.0, 0.1}, "s")
+            .field("control_latency", n.control_latency, config::Range{0.0, 0.1}, "s")
+            .field("mass_variation", n.mass_variation, config::Range{0.0, 0.5})
+            .field("friction_variation", n.friction_variation, config::Range{0.0, 0.5})
+            .field("servo_variation", n.servo_variation, config::Range{0.0, 0.5});
     }
 
     void read(config::Reader& r, RobotPlacement& p) {

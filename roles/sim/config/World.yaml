@@ -13,11 +13,21 @@ robots:                    # joints left out: the NUgus stand pose
 timestep: 0.002            # s, physics step
 solver_iterations: 50
 seed: 0
-noise:
-  accelerometer: 0.0       # m/s^2
-  gyroscope: 0.0           # rad/s
-  joint_position: 0.0      # rad
-  joint_velocity: 0.0      # rad/s
+noise:                     # realistic NUgus defaults (lib/sim WorldDescription.hpp); all 0 = a perfect robot
+  accelerometer: 0.05      # m/s^2, white noise per reading
+  accelerometer_bias: 0.05 # m/s^2, per-axis bias drawn per robot
+  gyroscope: 0.005         # rad/s
+  gyroscope_bias: 0.005    # rad/s
+  joint_position: 0.0005   # rad, before quantisation to the 12-bit encoder
+  joint_backlash: 0.002    # rad, gear play
+  joint_velocity: 0.02     # rad/s
+  foot_touch: 0.5          # N per load cell
+  foot_touch_scale: 0.05   # relative gain error per load cell
   servo_target: 0.0        # rad
+  sensor_latency: 0.002    # s
+  control_latency: 0.004   # s
+  mass_variation: 0.05     # relative, per link
+  friction_variation: 0.1  # relative
+  servo_variation: 0.05    # relative, gains and torque limit per servo
 overview_width: 1280       # px
 overview_height: 720       # px

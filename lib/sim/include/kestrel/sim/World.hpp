@@ -70,11 +70,13 @@ namespace kestrel::sim {
         /// Advances physics by `steps` timesteps.
         void step(int steps = 1);
 
-        /// Sets one servo's target; noise (description.noise.servo_target) is added to the position.
+        /// Sets one servo's target; noise (description.noise.servo_target) is added to the position, and it acts
+        /// description.noise.control_latency later (at the first step at or after that time).
         void set_servo(int robot, int servo, const ServoTarget& target);
         /// Sets every servo of a robot to the positions (servo order) at full gain, torque on.
         void set_servo_positions(int robot, std::span<const double> positions);
-        /// Reads the robot's sensors (with noise from the seeded generator when configured).
+        /// Reads the robot's sensors as a real robot would get them (description.noise): the state of
+        /// sensor_latency ago, with bias, noise, gear play and quantisation. `time` is the time of the read.
         RawSensors read_sensors(int robot);
 
         /// Ground truth: the torso (root link) frame in the field frame.
@@ -119,6 +121,8 @@ namespace kestrel::sim {
 
     private:
         struct RobotIndex;
+        void draw_variations();
+        void apply_servo(int robot, int servo, const ServoTarget& target);
         void apply_placement(int robot, const Eigen::Isometry3d& Hft, std::span<const double> joints);
         void level_on_ground(int robot, const Eigen::Vector2d& rTFf);
 
