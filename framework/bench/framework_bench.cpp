@@ -249,12 +249,14 @@ namespace {
 
     /// the peer of BM_Throughput: the same messages (a unique_ptr made shared, the latest one kept as the store
     /// keeps it, freed on the consumer's thread) passed through a mutex-guarded vector that one consumer thread
-    /// swaps out and runs; no reactions, priorities, statistics or sleeping, so it is the floor under any runtime
+    /// swaps out and runs with Sink's callback body (its clock read, latency and counter); no reactions,
+    /// priorities, statistics or sleeping, so it is the floor under any runtime
     void BM_BareQueue(benchmark::State& state) {
         std::mutex mutex;
         std::vector<std::shared_ptr<const Msg64>> queue;
         std::atomic<bool> stop{false};
         std::atomic<std::uint64_t> received{0};
+        std::int64_t last_latency = 0;
         std::thread consumer([&] {
             std::vector<std::shared_ptr<const Msg64>> taken;
             while (!stop.load(std::memory_order_relaxed)) {
@@ -263,7 +265,7 @@ namespace {
                     taken.swap(queue);
                 }
                 for (const auto& m : taken) {
-                    benchmark::DoNotOptimize(m->payload[0]);
+                    last_latency = steady_ns() - m->sent_ns;
                     received.fetch_add(1, std::memory_order_release);
                 }
                 if (taken.empty()) {
@@ -289,6 +291,7 @@ namespace {
         }
         stop.store(true, std::memory_order_relaxed);
         consumer.join();
+        benchmark::DoNotOptimize(last_latency);
         state.SetItemsProcessed(static_cast<std::int64_t>(expected));
         state.SetLabel("peer: mutex + vector, one consumer");
     }

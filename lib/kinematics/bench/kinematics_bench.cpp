@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 // ./b bench kinematics: ours, KDL's and MuJoCo's FK, Jacobian, leg IK, RNEA and CRBA on the same NUgus URDF,
 // in one run, with the ratios printed at the end.
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -35,10 +37,11 @@ namespace {
         RobotModel model      = parse_urdf_file(urdf);
         peers::KdlModel kdl   = peers::load_kdl_model(urdf);
         peers::MujocoModel mj = peers::load_mujoco_model(urdf);
-        std::vector<Eigen::VectorXd> q;         ///< whole-body configurations (walking-like)
-        std::vector<Eigen::VectorXd> v, a;      ///< velocities, accelerations
-        std::vector<Eigen::Isometry3d> sole;    ///< left sole targets, from q
-        std::vector<KDL::JntArray> kq, kv, ka;  ///< the same in KDL's order
+        std::vector<Eigen::VectorXd> q;               ///< whole-body configurations (walking-like)
+        std::vector<Eigen::VectorXd> v, a;            ///< velocities, accelerations
+        std::vector<Eigen::Isometry3d> sole;          ///< left sole targets, from q
+        std::vector<KDL::JntArray> kq, kv, ka;        ///< the same in KDL's order
+        std::vector<std::vector<mjtNum>> mq, mv, ma;  ///< the same in MuJoCo's order (qpos, dof addresses)
         std::vector<KDL::Frame> ksole;
         std::vector<std::array<double, 6>> leg_q;  ///< left-leg angles of each q (chain order)
         std::vector<int> leg;                      ///< our q index of the left-leg chain joints
@@ -74,6 +77,9 @@ namespace {
                 kq.push_back(to_kdl(qi));
                 kv.push_back(to_kdl(vi));
                 ka.push_back(to_kdl(ai));
+                mq.push_back(to_mujoco_order(qi, false));
+                mv.push_back(to_mujoco_order(vi, true));
+                ma.push_back(to_mujoco_order(ai, true));
                 KDL::Frame F;
                 const Eigen::Isometry3d& H = sole.back();
                 for (int r = 0; r < 3; ++r) {
@@ -101,15 +107,26 @@ namespace {
             return out;
         }
 
-        void to_mujoco(const Eigen::VectorXd& qi, const Eigen::VectorXd* vi, const Eigen::VectorXd* ai) const {
+        /// x in MuJoCo's order: at the joints' qpos addresses (from qpos0), or at their dof addresses (from 0)
+        std::vector<mjtNum> to_mujoco_order(const Eigen::VectorXd& x, bool dofs) const {
+            std::vector<mjtNum> out = dofs ? std::vector<mjtNum>(static_cast<std::size_t>(mj.model->nv), 0.0)
+                                           : std::vector<mjtNum>(mj.model->qpos0, mj.model->qpos0 + mj.model->nq);
             for (const Link& l : model.links()) {
                 if (l.nq == 1) {
-                    mj.data->qpos[mj.qpos(l.joint_name)] = qi[l.q_index];
-                    if (vi != nullptr) {
-                        mj.data->qvel[mj.dof(l.joint_name)] = (*vi)[l.v_index];
-                        mj.data->qacc[mj.dof(l.joint_name)] = (*ai)[l.v_index];
-                    }
+                    const int address                      = dofs ? mj.dof(l.joint_name) : mj.qpos(l.joint_name);
+                    out[static_cast<std::size_t>(address)] = x[dofs ? l.v_index : l.q_index];
                 }
+            }
+            return out;
+        }
+
+        /// sample i into mjData: a copy of arrays ordered in World(), as ours and KDL read theirs ready-made (the
+        /// name look-ups that find MuJoCo's addresses are set-up, not what is measured)
+        void to_mujoco(std::size_t i, bool with_velocity) const {
+            std::copy(mq[i].begin(), mq[i].end(), mj.data->qpos);
+            if (with_velocity) {
+                std::copy(mv[i].begin(), mv[i].end(), mj.data->qvel);
+                std::copy(ma[i].begin(), ma[i].end(), mj.data->qacc);
             }
         }
     };
@@ -183,7 +200,7 @@ namespace {
         std::vector<double> jacp(3 * static_cast<std::size_t>(nv)), jacr(3 * static_cast<std::size_t>(nv));
         std::size_t i = 0;
         for (auto _ : state) {
-            w.to_mujoco(w.q[i], nullptr, nullptr);
+            w.to_mujoco(i, false);
             mj_kinematics(w.mj.model.get(), w.mj.data.get());
             mj_jacBody(w.mj.model.get(), w.mj.data.get(), jacp.data(), jacr.data(), foot);
             benchmark::DoNotOptimize(jacp.data());
@@ -296,7 +313,7 @@ namespace {
         std::vector<double> tau(static_cast<std::size_t>(w.mj.model->nv));
         std::size_t i = 0;
         for (auto _ : state) {
-            w.to_mujoco(w.q[i], &w.v[i], &w.a[i]);
+            w.to_mujoco(i, true);
             mj_kinematics(w.mj.model.get(), w.mj.data.get());
             mj_comPos(w.mj.model.get(), w.mj.data.get());
             mj_comVel(w.mj.model.get(), w.mj.data.get());
@@ -323,7 +340,7 @@ namespace {
         World& w      = world();
         std::size_t i = 0;
         for (auto _ : state) {
-            w.to_mujoco(w.q[i], nullptr, nullptr);
+            w.to_mujoco(i, false);
             mj_kinematics(w.mj.model.get(), w.mj.data.get());
             mj_comPos(w.mj.model.get(), w.mj.data.get());
             mj_crb(w.mj.model.get(), w.mj.data.get());
@@ -338,7 +355,7 @@ namespace {
         std::vector<double> M(static_cast<std::size_t>(w.mj.model->nv * w.mj.model->nv));
         std::size_t i = 0;
         for (auto _ : state) {
-            w.to_mujoco(w.q[i], nullptr, nullptr);
+            w.to_mujoco(i, false);
             mj_kinematics(w.mj.model.get(), w.mj.data.get());
             mj_comPos(w.mj.model.get(), w.mj.data.get());
             mj_crb(w.mj.model.get(), w.mj.data.get());
@@ -384,16 +401,33 @@ namespace {
     }
 
     /// console output as usual, plus the CPU time per benchmark for the ratio table (CPU rather than wall time:
-    /// the reference machine is shared, and wall time includes waiting for a core)
+    /// the reference machine is shared, and wall time includes waiting for a core); with --benchmark_repetitions the
+    /// median of the repetitions, so with --benchmark_enable_random_interleaving=true both sides of a ratio are
+    /// medians over the same stretch of the run
     class RatioReporter : public benchmark::ConsoleReporter {
     public:
         void ReportRuns(const std::vector<Run>& runs) override {
             ConsoleReporter::ReportRuns(runs);
             for (const auto& r : runs) {
-                ns[r.benchmark_name()] = r.GetAdjustedCPUTime();
+                if (r.run_type == Run::RT_Iteration) {
+                    single[r.run_name.str()] = r.GetAdjustedCPUTime();
+                } else if (r.aggregate_name == "median") {
+                    median[r.run_name.str()] = r.GetAdjustedCPUTime();
+                }
             }
         }
-        std::map<std::string, double> ns;
+        /// the median where there were repetitions, else the one run
+        [[nodiscard]] std::optional<double> ns(const std::string& name) const {
+            for (const auto* table : {&median, &single}) {
+                if (const auto it = table->find(name); it != table->end()) {
+                    return it->second;
+                }
+            }
+            return std::nullopt;
+        }
+
+    private:
+        std::map<std::string, double> single, median;
     };
 
 }  // namespace
@@ -424,12 +458,12 @@ int main(int argc, char** argv) {
     benchmark::Shutdown();
     // ours / peer: below 1 means ours is faster
     const auto ratio = [&](const char* ours, const char* peer) {
-        const auto a = reporter.ns.find(ours), b = reporter.ns.find(peer);
-        if (a != reporter.ns.end() && b != reporter.ns.end() && b->second > 0.0) {
-            std::printf("  %-26s / %-26s = %.3f\n", ours, peer, a->second / b->second);
+        const auto a = reporter.ns(ours), b = reporter.ns(peer);
+        if (a && b && *b > 0.0) {
+            std::printf("  %-26s / %-26s = %.3f\n", ours, peer, *a / *b);
         }
     };
-    std::printf("\nratios (CPU time ours / CPU time peer, < 1: ours faster)\n");
+    std::printf("\nratios (CPU time ours / CPU time peer, medians of repetitions; < 1: ours faster)\n");
     ratio("fk_jacobian_ours", "fk_jacobian_kdl");
     ratio("fk_jacobian_ours", "fk_jacobian_mujoco");
     ratio("leg_ik_ours_warm", "leg_ik_kdl_warm");

@@ -51,30 +51,68 @@ namespace {
     }
     BENCHMARK(walk_engine_tick)->Unit(benchmark::kMicrosecond);
 
-    // one control tick of a walking simulated robot: engine, IK, servo targets, 5 physics steps of 2 ms;
-    // the counter is the real-time factor (10 ms simulated per tick)
-    void walking_robot_tick(benchmark::State& state) {
-        test::SimWalker robot;
-        robot.run(1.0, Eigen::Vector3d::Zero());
-        for (auto _ : state) {
-            robot.tick({0.2, 0.0, 0.0});
-        }
-        state.counters["real_time_factor"] =
-            benchmark::Counter(0.01 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-    }
-    BENCHMARK(walking_robot_tick)->Unit(benchmark::kMicrosecond)->MinTime(3.0);
+    constexpr int EPISODE_TICKS = 500;  ///< 5 s of walking at 0.2 m/s, after the robot's 1 s stand
+    const Eigen::Vector3d EPISODE_COMMAND(0.2, 0.0, 0.0);
 
-    // peer: the same world stepping physics only (servos holding the stand pose), same 10 ms per iteration
-    void physics_only_tick(benchmark::State& state) {
-        test::SimWalker robot;
-        robot.run(1.0, Eigen::Vector3d::Zero());
-        for (auto _ : state) {
-            robot.world().step(test::SimWalker::SUBSTEPS);
-        }
-        state.counters["real_time_factor"] =
-            benchmark::Counter(0.01 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+    /// what one episode's control sent, tick by tick: the walking robot's servo targets, made once
+    const std::vector<std::vector<double>>& episode_targets() {
+        static const std::vector<std::vector<double>> targets = [] {
+            test::SimWalker robot;
+            robot.run(1.0, Eigen::Vector3d::Zero());
+            std::vector<std::vector<double>> out;
+            for (int t = 0; t < EPISODE_TICKS; ++t) {
+                robot.tick(EPISODE_COMMAND);
+                out.push_back(robot.targets());
+            }
+            return out;
+        }();
+        return targets;
     }
-    BENCHMARK(physics_only_tick)->Unit(benchmark::kMicrosecond)->MinTime(3.0);
+
+    /// time per 10 ms control tick (shown as e.g. 160us) and the real-time factor
+    void tick_counters(benchmark::State& state) {
+        const auto ticks = static_cast<double>(state.iterations()) * EPISODE_TICKS;
+        state.counters["per_tick"] =
+            benchmark::Counter(ticks, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+        state.counters["real_time_factor"] = benchmark::Counter(ticks * 0.01, benchmark::Counter::kIsRate);
+    }
+
+    // one walking episode of a simulated robot with its control, per tick: engine, IK, servo targets, 5 physics
+    // steps of 2 ms; each iteration starts from a fresh robot after its 1 s stand (built outside the timing)
+    void walking_robot_tick(benchmark::State& state) {
+        for (auto _ : state) {
+            state.PauseTiming();
+            test::SimWalker robot;
+            robot.run(1.0, Eigen::Vector3d::Zero());
+            state.ResumeTiming();
+            for (int t = 0; t < EPISODE_TICKS; ++t) {
+                robot.tick(EPISODE_COMMAND);
+            }
+        }
+        tick_counters(state);
+    }
+    BENCHMARK(walking_robot_tick)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+    // peer: the same episode's physics without the control: the recorded servo targets replayed into the same
+    // world, so both sides simulate the same walking motion and differ only by the walk engine and IK
+    void physics_only_tick(benchmark::State& state) {
+        const auto& targets = episode_targets();
+        for (auto _ : state) {
+            state.PauseTiming();
+            test::SimWalker robot;
+            robot.run(1.0, Eigen::Vector3d::Zero());
+            state.ResumeTiming();
+            for (const std::vector<double>& tick : targets) {
+                for (int s = 0; s < static_cast<int>(tick.size()); ++s) {
+                    robot.world().set_servo(
+                        0, s, kestrel::sim::ServoTarget{tick[static_cast<std::size_t>(s)], 1.0, true});
+                }
+                robot.world().step(test::SimWalker::SUBSTEPS);
+            }
+        }
+        tick_counters(state);
+    }
+    BENCHMARK(physics_only_tick)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
     /// Highest command of a ladder held for `seconds` without a fall; prints each attempt.
     double fastest(const char* what, const std::vector<double>& ladder, int axis, double seconds) {
