@@ -11,7 +11,7 @@ endforeach()
 
 # the pipeline on the simulated NUgus against ground truth (walk harness from lib/walk/tests)
 set(KESTREL_FILTER_SCENARIO_DEPS kestrel::filter kestrel::walk_ik kestrel::walk_config kestrel::config kestrel::kinematics kestrel::nugus
-    kestrel::sim)
+    kestrel::nugus_sim kestrel::sim)
 kestrel_add_test(filter_scenario SOURCES tests/SensorFusionScenario_test.cpp DEPS ${KESTREL_FILTER_SCENARIO_DEPS})
 target_include_directories(test_filter_scenario PRIVATE ${CMAKE_SOURCE_DIR}/lib/walk/tests)
 kestrel_add_test(filter_scenario_slow SOURCES tests/SensorFusionScenario_test.cpp DEPS ${KESTREL_FILTER_SCENARIO_DEPS}

@@ -10,5 +10,5 @@ kestrel_add_test(script_Script_config SOURCES tests/Script_config_test.cpp DEPS 
 # the NUgus scripts on the simulated robot (harness from lib/walk/tests)
 kestrel_add_test(script_scenarios SOURCES tests/ScriptScenario_test.cpp
                  DEPS kestrel::script_config kestrel::walk_ik kestrel::walk_config kestrel::config kestrel::kinematics
-                      kestrel::nugus kestrel::sim)
+                      kestrel::nugus kestrel::nugus_sim kestrel::sim)
 target_include_directories(test_script_scenarios PRIVATE ${CMAKE_SOURCE_DIR}/lib/walk/tests)

@@ -1,10 +1,11 @@
 # SPDX-License-Identifier: MIT
 # The simulated world on MuJoCo 2.2.2 (Debian libmujoco-dev, C API): MJCF world builder, stepping, ground truth,
 # and headless rendering through OSMesa.
+# It knows no particular robot: a sim::RobotSpec is data, read from a robot folder by robot/common (kestrel::robot).
 kestrel_add_library(sim
-    SOURCES src/RobotSpec.cpp src/Mjcf.cpp src/World.cpp
+    SOURCES src/Mjcf.cpp src/World.cpp
     PUBLIC kestrel::field kestrel::visualmesh_lens kestrel::kinematics Eigen3::Eigen
-    PRIVATE mujoco::mujoco kestrel::nugus)
+    PRIVATE mujoco::mujoco)
 
 find_library(KESTREL_OSMESA OSMesa REQUIRED)
 find_package(PNG REQUIRED)
@@ -13,12 +14,13 @@ kestrel_add_library(sim_render
     PUBLIC kestrel::sim
     PRIVATE mujoco::mujoco ${KESTREL_OSMESA} PNG::PNG)
 
-kestrel_add_test(sim_mjcf SOURCES tests/Mjcf_test.cpp DEPS kestrel::sim mujoco::mujoco)
-kestrel_add_test(sim_world SOURCES tests/World_test.cpp DEPS kestrel::sim)
-kestrel_add_test(sim_renderer SOURCES tests/Renderer_test.cpp DEPS kestrel::sim_render)
+# the tests simulate the NUgus, read from robot/nugus by robot/common's loader (tests/TestRobot.hpp)
+kestrel_add_test(sim_mjcf SOURCES tests/Mjcf_test.cpp DEPS kestrel::sim kestrel::nugus_sim kestrel::robot mujoco::mujoco)
+kestrel_add_test(sim_world SOURCES tests/World_test.cpp DEPS kestrel::sim kestrel::nugus_sim kestrel::robot)
+kestrel_add_test(sim_renderer SOURCES tests/Renderer_test.cpp DEPS kestrel::sim_render kestrel::nugus_sim kestrel::robot)
 kestrel_add_test(sim_png SOURCES tests/Png_test.cpp DEPS kestrel::sim_render PNG::PNG)
 
-kestrel_add_bench(sim SOURCES bench/Sim_bench.cpp DEPS kestrel::sim_render mujoco::mujoco)
+kestrel_add_bench(sim SOURCES bench/Sim_bench.cpp DEPS kestrel::sim_render kestrel::nugus_sim mujoco::mujoco)
 
 # reading world descriptions from YAML (lib/config)
 kestrel_add_library(sim_config SOURCES src/WorldDescription_config.cpp

@@ -17,10 +17,10 @@ kestrel_add_test(walk_LegSolver SOURCES tests/LegSolver_test.cpp DEPS kestrel::w
 
 # scenario tests: the walk on the simulated NUgus (lib/sim), no runtime
 kestrel_add_test(walk_scenarios SOURCES tests/WalkScenario_test.cpp
-                 DEPS kestrel::walk_ik kestrel::walk_config kestrel::config kestrel::kinematics kestrel::nugus kestrel::sim kestrel::filter)
+                 DEPS kestrel::walk_ik kestrel::walk_config kestrel::config kestrel::kinematics kestrel::nugus kestrel::nugus_sim kestrel::sim kestrel::filter)
 kestrel_add_test(walk_scenarios_slow SOURCES tests/WalkScenario_slow_test.cpp
-                 DEPS kestrel::walk_ik kestrel::walk_config kestrel::config kestrel::kinematics kestrel::nugus kestrel::sim kestrel::filter LABELS slow TIMEOUT 900)
+                 DEPS kestrel::walk_ik kestrel::walk_config kestrel::config kestrel::kinematics kestrel::nugus kestrel::nugus_sim kestrel::sim kestrel::filter LABELS slow TIMEOUT 900)
 # ./b bench motion: walk + IK per tick, real-time factor of a walking robot, fastest walks
 kestrel_add_bench(motion SOURCES bench/motion_bench.cpp
-                  DEPS kestrel::walk_ik kestrel::walk_config kestrel::config kestrel::kinematics kestrel::nugus kestrel::sim)
+                  DEPS kestrel::walk_ik kestrel::walk_config kestrel::config kestrel::kinematics kestrel::nugus kestrel::nugus_sim kestrel::sim)
 target_include_directories(bench_motion PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)

@@ -15,10 +15,24 @@ calibration_defaults:
   direction: 1
   offset: 0.0 # rad
 
+# stall_torque, max_velocity: N m, rad/s at 14.8 V. sim: the simulated servo (a PD actuator whose output is clamped
+# to force_limit) with the joint's passive dynamics: kp N m/rad, kd N m s/rad, force_limit N m, armature kg m^2
+# (reflected rotor inertia), damping N m s/rad (passive, acts when limp too), frictionloss N m. The PD gains, effort
+# limits and armature are mjlab's nugus_constants.py (motion.md §1.7); the XH540 uses the MX-106 numbers as mjlab
+# does; the small passive damping keeps a limp joint from swinging.
 models:
-  MX-64:      { stall_torque: 7.3,  max_velocity: 8.17 } # N m, rad/s at 14.8 V (Webots PROTO, datasheet)
-  MX-106:     { stall_torque: 10.0, max_velocity: 5.76 } # N m, rad/s at 14.8 V (Webots PROTO, datasheet)
-  XH540-W270: { stall_torque: 12.9, max_velocity: 6.0 }  # N m, rad/s at 14.8 V (datasheet, unverified)
+  MX-64:      # Webots PROTO, datasheet
+    stall_torque: 7.3
+    max_velocity: 8.17
+    sim: { kp: 31.16, kd: 0.678, force_limit: 6.16, armature: 0.01195, damping: 0.05, frictionloss: 0.0 }
+  MX-106:     # Webots PROTO, datasheet
+    stall_torque: 10.0
+    max_velocity: 5.76
+    sim: { kp: 56.05, kd: 1.655, force_limit: 11.09, armature: 0.0266, damping: 0.05, frictionloss: 0.0 }
+  XH540-W270: # datasheet, unverified
+    stall_torque: 12.9
+    max_velocity: 6.0
+    sim: { kp: 56.05, kd: 1.655, force_limit: 11.09, armature: 0.0266, damping: 0.05, frictionloss: 0.0 }
 
 # mirror: the servo on the other side (itself for the head); mirror_sign: q_mirror = mirror_sign * q for a pose
 # reflected through the sagittal (x-z) plane. All URDF axes point the same way on both sides, so yaw and roll

@@ -34,6 +34,7 @@
 #include "kestrel/message/strategy.hpp"
 #include "kestrel/nugus/RobotFiles.hpp"
 #include "kestrel/nugus/ServoTable.hpp"
+#include "kestrel/nugus/SimRobot.hpp"
 #include "kestrel/sim/Renderer.hpp"
 #include "kestrel/walk/LegSolver.hpp"
 #include "kestrel/walk/WalkConfig_config.hpp"
@@ -164,20 +165,14 @@ namespace kestrel::demo {
         const Eigen::Vector2d ball(-1.0, 1.0);
         const Eigen::Vector2d goal(-4.5, 0.0);
         sim::WorldDescription w;
-        w.robot = sim::nugus_robot();
+        w.robot = nugus::sim_robot();
         std::vector<double> stand(nugus::SERVO_COUNT, 0.0);
         {
             const auto file =
                 config::read_file<module::skill::WalkFileConfig>(SOURCE / "module/skill/Walk/config/Walk.yaml");
             const auto model = kinematics::parse_urdf_file(nugus::robot_files().urdf);
             walk::WalkGenerator g(file.walk);
-            walk::LegSolver legs(model, [] {
-                std::array<std::string_view, nugus::SERVO_COUNT> j{};
-                for (std::size_t i = 0; i < nugus::SERVO_COUNT; ++i) {
-                    j[i] = nugus::SERVO_TABLE[i].joint;
-                }
-                return j;
-            }());
+            walk::LegSolver legs(model, nugus::SERVO_JOINTS);
             legs.solve(g.foot_pose(walk::Side::LEFT), g.foot_pose(walk::Side::RIGHT), stand);
             stand[0] = stand[1] = file.shoulder_pitch;
             stand[2]            = -file.shoulder_roll;

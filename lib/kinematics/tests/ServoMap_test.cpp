@@ -9,18 +9,9 @@
 namespace kestrel::kinematics {
     namespace {
 
-        std::vector<std::string_view> nugus_joints() {
-            std::vector<std::string_view> names;
-            for (const auto& row : nugus::SERVO_TABLE) {
-                names.push_back(row.joint);
-            }
-            return names;
-        }
-
         TEST(ServoMap, ServoIdOrderToModelOrderAndBack) {
             const RobotModel m = test::nugus();
-            const auto names   = nugus_joints();
-            const ServoMap map(m, names);
+            const ServoMap map(m, nugus::SERVO_JOINTS);
             ASSERT_EQ(map.size(), nugus::SERVO_COUNT);
             // the model's q order (depth-first: legs, head, arms) differs from ServoID order
             EXPECT_EQ(map.q_index(nugus::index(nugus::ServoID::R_SHOULDER_PITCH)), m.q_index("right_shoulder_pitch"));

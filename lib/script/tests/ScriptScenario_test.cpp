@@ -14,12 +14,8 @@ namespace kestrel::script {
 
         const std::filesystem::path SCRIPTS = std::filesystem::path(KESTREL_SOURCE_DIR) / "robot/nugus/scripts";
 
-        std::array<std::string_view, nugus::SERVO_COUNT> names() {
-            std::array<std::string_view, nugus::SERVO_COUNT> n{};
-            for (std::size_t i = 0; i < nugus::SERVO_COUNT; ++i) {
-                n[i] = nugus::SERVO_TABLE[i].name;
-            }
-            return n;
+        const std::array<std::string_view, nugus::SERVO_COUNT>& names() {
+            return nugus::SERVO_NAMES;
         }
 
         /// Plays a script from the robot's current joint angles, then holds its last frame for `settle` seconds.

@@ -11,6 +11,7 @@
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 
+#include "kestrel/nugus/SimRobot.hpp"
 #include "kestrel/sim/Renderer.hpp"
 #include "kestrel/sim/World.hpp"
 
@@ -18,24 +19,9 @@ namespace {
 
     using namespace kestrel::sim;
 
-    std::optional<std::filesystem::path> nugus_urdf() {
-        for (const auto& p : {std::filesystem::path(KESTREL_SOURCE_DIR) / "robot/nugus/nugus.urdf",
-                              std::filesystem::path(KESTREL_SHARED_DIR) / "reference/nugus/nugus.urdf"}) {
-            if (std::filesystem::exists(p)) {
-                return p;
-            }
-        }
-        return std::nullopt;
-    }
-
-    std::unique_ptr<World> world_with(int robots, benchmark::State& state) {
-        const auto urdf = nugus_urdf();
-        if (!urdf) {
-            state.SkipWithError("no NUgus URDF (robot/nugus or ../shared/reference)");
-            return nullptr;
-        }
+    std::unique_ptr<World> world_with(int robots) {
         WorldDescription w;
-        w.robot = nugus_robot(*urdf);
+        w.robot = kestrel::nugus::sim_robot();
         for (int i = 0; i < robots; ++i) {
             std::string prefix = "r";  // built in steps: g++ 12 warns falsely (-Wrestrict) on "r" + s + "_"
             prefix += std::to_string(i);
@@ -43,7 +29,7 @@ namespace {
             w.robots.push_back({prefix,
                                 i % 2 == 0 ? Team::RED : Team::BLUE,
                                 Eigen::Vector3d(-2.0 + 1.2 * i, 0.5 * (i % 2), 0.0),
-                                nugus_stand_pose()});
+                                kestrel::nugus::stand_pose()});
         }
         w.ball_position = Eigen::Vector3d(0.3, -1.0, w.ball.radius);
         return std::make_unique<World>(w);
@@ -52,7 +38,7 @@ namespace {
     // one simulated second per iteration: 500 steps of 2 ms, sensors read at 100 Hz as the platform module does
     void BM_Physics(benchmark::State& state) {
         const int robots = static_cast<int>(state.range(0));
-        auto world       = world_with(robots, state);
+        auto world       = world_with(robots);
         if (!world) {
             return;
         }
@@ -73,7 +59,7 @@ namespace {
     // the peer: MuJoCo's own mj_step loop on the same compiled model, no sensors read
     void BM_Physics_MujocoPeer(benchmark::State& state) {
         const int robots = static_cast<int>(state.range(0));
-        auto world       = world_with(robots, state);
+        auto world       = world_with(robots);
         if (!world) {
             return;
         }
@@ -91,7 +77,7 @@ namespace {
     BENCHMARK(BM_Physics_MujocoPeer)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
 
     void render(benchmark::State& state, const Channels& channels) {
-        auto world = world_with(1, state);
+        auto world = world_with(1);
         if (!world) {
             return;
         }
@@ -115,7 +101,7 @@ namespace {
     BENCHMARK(BM_Camera_All)->Unit(benchmark::kMillisecond)->UseRealTime();
 
     void BM_Overview(benchmark::State& state) {
-        auto world = world_with(2, state);
+        auto world = world_with(2);
         if (!world) {
             return;
         }
@@ -128,7 +114,7 @@ namespace {
 
     void BM_BuildWorld(benchmark::State& state) {
         for (auto _ : state) {
-            benchmark::DoNotOptimize(world_with(1, state));
+            benchmark::DoNotOptimize(world_with(1));
         }
     }
     BENCHMARK(BM_BuildWorld)->Unit(benchmark::kMillisecond)->UseRealTime();

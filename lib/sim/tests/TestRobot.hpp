@@ -3,26 +3,46 @@
 
 #include <filesystem>
 #include <optional>
+#include <vector>
 
+#include "kestrel/nugus/RobotFiles.hpp"
+#include "kestrel/nugus/SimRobot.hpp"
+#include "kestrel/robot/RobotLoader.hpp"
+
+/// The lib/sim tests' robot: the NUgus, read from its robot folder like any other robot. The library itself knows
+/// no robot; only its tests use robot/ (robot/common/tests builds a world of a different robot).
 namespace kestrel::sim::test {
 
-    /// The NUgus URDF: robot/nugus in the tree when it is there, else the shared reference copy; nullopt when
-    /// neither exists (tests then skip).
+    /// The NUgus URDF in the folder kestrel::robot::find_robot("nugus") finds; nullopt when there is none (tests
+    /// then skip).
     inline std::optional<std::filesystem::path> nugus_urdf() {
-        for (const auto& p : {std::filesystem::path(KESTREL_SOURCE_DIR) / "robot/nugus/nugus.urdf",
-                              std::filesystem::path(KESTREL_SHARED_DIR) / "reference/nugus/nugus.urdf"}) {
-            if (std::filesystem::exists(p)) {
-                return p;
-            }
+        try {
+            return nugus::robot_files().urdf;
+        } catch (const std::exception&) {
+            return std::nullopt;
         }
-        return std::nullopt;
+    }
+
+    /// The robot of the folder holding `urdf` (the NUgus for nugus_urdf()).
+    inline RobotSpec nugus_robot(const std::filesystem::path& urdf) {
+        return robot::load_robot(urdf.parent_path());
+    }
+
+    /// The NUgus stand pose in ServoID order (kestrel::nugus::stand_pose).
+    inline std::vector<double> nugus_stand_pose() {
+        return nugus::stand_pose();
     }
 
 }  // namespace kestrel::sim::test
 
-#define KESTREL_NUGUS_OR_SKIP(var)                                                                      \
-    const auto var##_found = ::kestrel::sim::test::nugus_urdf();                                        \
-    if (!var##_found) {                                                                                 \
-        GTEST_SKIP() << "no NUgus URDF: neither robot/nugus/nugus.urdf nor ../shared/reference exists"; \
-    }                                                                                                   \
+namespace kestrel::sim {
+    using test::nugus_robot;
+    using test::nugus_stand_pose;
+}  // namespace kestrel::sim
+
+#define KESTREL_NUGUS_OR_SKIP(var)                                            \
+    const auto var##_found = ::kestrel::sim::test::nugus_urdf();              \
+    if (!var##_found) {                                                       \
+        GTEST_SKIP() << "no NUgus robot folder (kestrel::robot::find_robot)"; \
+    }                                                                         \
     const std::filesystem::path var = *var##_found

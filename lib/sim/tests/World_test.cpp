@@ -236,16 +236,7 @@ namespace kestrel::sim {
         }
 
         TEST(World, BadInputGivesAClearError) {
-            // unknown robot file
-            try {
-                nugus_robot("/nonexistent/nugus.urdf");
-                FAIL();
-            } catch (const Error& e) {
-                EXPECT_NE(std::string(e.what()).find("/nonexistent/nugus.urdf: cannot open URDF file"),
-                          std::string::npos)
-                    << e.what();
-            }
-            // impossible field
+            // impossible field (robot folders with bad files: robot/common/tests/RobotLoader_test.cpp)
             WorldDescription w;
             w.field.length = -1.0;
             EXPECT_THROW(World{w}, field::InvalidField);
@@ -264,43 +255,6 @@ namespace kestrel::sim {
                 EXPECT_NE(what.find("MuJoCo could not compile the generated world"), std::string::npos) << what;
                 EXPECT_NE(what.find("red1_L_SHOULDER_ROLL"), std::string::npos) << what;
             }
-        }
-
-        TEST(World, MalformedRobotFileIsASimErrorNamingFileAndLine) {
-            // lib/kinematics reads the URDF; its message (file:line, element) reaches the simulator's caller
-            const auto file = std::filesystem::temp_directory_path() / "kestrel_sim_bad.urdf";
-            {
-                std::ofstream out(file);
-                out << "<robot name='bad'>\n<link name='a'/>\n<joint name='j' type='fixed'><parent link='a'/>"
-                       "<child link='b'/></joint></robot>";
-            }
-            try {
-                nugus_robot(file);
-                FAIL();
-            } catch (const Error& e) {
-                EXPECT_NE(std::string(e.what()).find(file.string() + ":3: joint 'j': child link 'b' does not exist"),
-                          std::string::npos)
-                    << e.what();
-            }
-            std::filesystem::remove(file);
-        }
-
-        TEST(World, NotANugus) {
-            const auto file = std::filesystem::temp_directory_path() / "kestrel_sim_arm.urdf";
-            {
-                std::ofstream out(file);
-                out << "<robot name='arm'><link name='a'/><link name='b'/><joint name='j' type='revolute'>"
-                       "<parent link='a'/><child link='b'/><limit lower='-1' upper='1'/></joint></robot>";
-            }
-            try {
-                nugus_robot(file);
-                FAIL();
-            } catch (const Error& e) {
-                EXPECT_NE(std::string(e.what()).find("not a NUgus: servo R_SHOULDER_PITCH needs joint"),
-                          std::string::npos)
-                    << e.what();
-            }
-            std::filesystem::remove(file);
         }
 
     }  // namespace

@@ -18,12 +18,8 @@
 namespace kestrel::walk {
     namespace {
 
-        std::array<std::string_view, nugus::SERVO_COUNT> joints() {
-            std::array<std::string_view, nugus::SERVO_COUNT> j{};
-            for (std::size_t i = 0; i < nugus::SERVO_COUNT; ++i) {
-                j[i] = nugus::SERVO_TABLE[i].joint;
-            }
-            return j;
+        const std::array<std::string_view, nugus::SERVO_COUNT>& joints() {
+            return nugus::SERVO_JOINTS;
         }
 
         TEST(LegSolver, TracksTheWalkTargetsExactly) {

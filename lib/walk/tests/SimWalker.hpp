@@ -11,6 +11,7 @@
 #include "kestrel/kinematics/UrdfParser.hpp"
 #include "kestrel/nugus/RobotFiles.hpp"
 #include "kestrel/nugus/ServoTable.hpp"
+#include "kestrel/nugus/SimRobot.hpp"
 #include "kestrel/sim/World.hpp"
 #include "kestrel/walk/LegSolver.hpp"
 #include "kestrel/walk/VelocityLimiter.hpp"
@@ -19,13 +20,9 @@
 
 namespace kestrel::walk::test {
 
-    /// The URDF joint of every NUgus servo, in ServoID order.
-    inline std::array<std::string_view, nugus::SERVO_COUNT> nugus_joints() {
-        std::array<std::string_view, nugus::SERVO_COUNT> joints{};
-        for (std::size_t i = 0; i < nugus::SERVO_COUNT; ++i) {
-            joints[i] = nugus::SERVO_TABLE[i].joint;
-        }
-        return joints;
+    /// The URDF joint of every NUgus servo, in ServoID order (the NUgus' one list, nugus::SERVO_JOINTS).
+    inline const std::array<std::string_view, nugus::SERVO_COUNT>& nugus_joints() {
+        return nugus::SERVO_JOINTS;
     }
 
     /// The shipped Walk.yaml: the walk parameters and the arm pose.
@@ -112,7 +109,7 @@ namespace kestrel::walk::test {
             walking_arms(targets_);
             legs_.solve(walk_.foot_pose(Side::LEFT), walk_.foot_pose(Side::RIGHT), targets_);
             sim::WorldDescription w;
-            w.robot = sim::nugus_robot();
+            w.robot = nugus::sim_robot();
             // beside the field's long axis (y = -2.2 m): no goal in the way however far it walks either way
             w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(-1.0, -2.2, 0.0), targets_});
             w.ball_position = Eigen::Vector3d(0.0, 2.5, w.ball.radius);  // out of the way

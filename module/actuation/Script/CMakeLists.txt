@@ -4,6 +4,5 @@ kestrel_add_library(module_actuation_Script
     PUBLIC kestrel::director kestrel::framework kestrel::message
     PRIVATE kestrel::script_config kestrel::nugus)
 target_include_directories(kestrel_module_actuation_Script PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_definitions(kestrel_module_actuation_Script PRIVATE KESTREL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 kestrel_add_test(actuation_Script SOURCES tests/Script_test.cpp
     DEPS kestrel::module_actuation_Script kestrel::module_actuation_Servos kestrel::director)

@@ -7,7 +7,7 @@ target_include_directories(kestrel_module_skill_GetUp PUBLIC ${CMAKE_CURRENT_SOU
 # get-up on the simulated NUgus through the Director: one seed per lying case; ten seeds from the back (slow)
 set(GETUP_TEST_DEPS kestrel::module_skill_GetUp kestrel::module_actuation_Script kestrel::module_actuation_Servos
     kestrel::module_input_SensorFilter kestrel::module_platform_Simulator kestrel::director kestrel::script_config
-    kestrel::nugus kestrel::sim)
+    kestrel::nugus kestrel::nugus_sim kestrel::sim)
 kestrel_add_test(skill_GetUp SOURCES tests/GetUp_test.cpp DEPS ${GETUP_TEST_DEPS})
 kestrel_add_test(skill_GetUp_slow SOURCES tests/GetUpScenario_slow_test.cpp DEPS ${GETUP_TEST_DEPS} LABELS slow)
 

@@ -4,10 +4,9 @@ kestrel_add_library(module_skill_Kick
     PUBLIC kestrel::director kestrel::framework kestrel::message
     PRIVATE kestrel::script_config kestrel::nugus)
 target_include_directories(kestrel_module_skill_Kick PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_definitions(kestrel_module_skill_Kick PRIVATE KESTREL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # the kick's stack on the simulated NUgus (tests/KickScenario.hpp)
 set(KICK_SCENARIO_DEPS kestrel::module_skill_Kick kestrel::module_skill_Walk kestrel::module_actuation_Servos
-    kestrel::module_input_SensorFilter kestrel::module_platform_Simulator kestrel::director)
+    kestrel::module_input_SensorFilter kestrel::module_platform_Simulator kestrel::director kestrel::nugus_sim)
 kestrel_add_test(skill_WalkKick SOURCES tests/WalkKick_test.cpp DEPS ${KICK_SCENARIO_DEPS})
 # the kick from placements within +-3 cm of the nominal ball: one seeded per foot (default), the 3x3 grid (slow)
 kestrel_add_test(skill_KickPlacement SOURCES tests/KickPlacement_test.cpp DEPS ${KICK_SCENARIO_DEPS})

@@ -60,7 +60,10 @@ namespace kestrel::nugus {
 
         TEST(RobotFiles, FilesExist) {
             const auto files = robot_files();
+            EXPECT_TRUE(std::filesystem::is_regular_file(files.manifest)) << files.manifest;
             EXPECT_TRUE(std::filesystem::is_regular_file(files.urdf)) << files.urdf;
+            EXPECT_TRUE(std::filesystem::is_regular_file(files.scripts / "Stand.yaml")) << files.scripts;
+            EXPECT_EQ(files.urdf.parent_path(), files.folder);
             EXPECT_TRUE(std::filesystem::is_regular_file(files.servo_table)) << files.servo_table;
             EXPECT_TRUE(std::filesystem::is_regular_file(files.camera)) << files.camera;
         }

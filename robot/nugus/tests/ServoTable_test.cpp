@@ -22,6 +22,15 @@ namespace kestrel::nugus {
             }
         }
 
+        TEST(ServoTable, OneListOfNamesAndOneOfJoints) {
+            for (std::size_t i = 0; i < SERVO_COUNT; ++i) {
+                EXPECT_EQ(SERVO_NAMES[i], SERVO_TABLE[i].name);
+                EXPECT_EQ(SERVO_JOINTS[i], SERVO_TABLE[i].joint);
+            }
+            static_assert(SERVO_NAMES[index(ServoID::R_HIP_PITCH)] == "R_HIP_PITCH");
+            static_assert(SERVO_JOINTS[index(ServoID::HEAD_YAW)] == "neck_yaw");
+        }
+
         TEST(ServoTable, LookupByNameAndJoint) {
             EXPECT_EQ(servo_id_from_name("L_KNEE"), ServoID::L_KNEE);
             EXPECT_EQ(servo_id_from_joint("neck_yaw"), ServoID::HEAD_YAW);

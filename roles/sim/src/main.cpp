@@ -19,6 +19,7 @@
 #include "Simulator.hpp"
 #include "kestrel/config/Config.hpp"
 #include "kestrel/framework/Configuration.hpp"
+#include "kestrel/nugus/SimRobot.hpp"
 #include "kestrel/sim/Error.hpp"
 #include "kestrel/sim/Png.hpp"
 #include "kestrel/sim/WorldDescription_config.hpp"
@@ -109,10 +110,10 @@ namespace {
     int run(const Options& o) {
         // the world: YAML description, the NUgus from robot/nugus, robots without joints get the stand pose
         sim::WorldDescription description = sim::load_world(o.world);
-        description.robot                 = sim::nugus_robot();
+        description.robot                 = nugus::sim_robot();
         for (auto& r : description.robots) {
             if (r.joints.empty()) {
-                r.joints = sim::nugus_stand_pose();
+                r.joints = nugus::stand_pose();
             }
         }
         sim::World world(description);

@@ -18,13 +18,6 @@ namespace kestrel::module::actuation {
     using LegTask = message::motion::LegIK;
 
     namespace {
-        std::array<std::string_view, nugus::SERVO_COUNT> servo_joints() {
-            std::array<std::string_view, nugus::SERVO_COUNT> joints{};
-            for (std::size_t i = 0; i < joints.size(); ++i) {
-                joints[i] = nugus::SERVO_TABLE[i].joint;
-            }
-            return joints;
-        }
         bool is_leg(nugus::ServoID id) {
             return nugus::index(id) >= nugus::index(nugus::ServoID::R_HIP_YAW) &&
                    nugus::index(id) <= nugus::index(nugus::ServoID::L_ANKLE_ROLL);
@@ -32,7 +25,7 @@ namespace kestrel::module::actuation {
     }  // namespace
 
     struct LegIK::State {
-        State() : model(kinematics::parse_urdf_file(nugus::robot_files().urdf)), legs(model, servo_joints()) {}
+        State() : model(kinematics::parse_urdf_file(nugus::robot_files().urdf)), legs(model, nugus::SERVO_JOINTS) {}
         kinematics::RobotModel model;
         walk::LegSolver legs;
         std::vector<double> q = std::vector<double>(nugus::SERVO_COUNT, 0.0);  ///< rad, servo order

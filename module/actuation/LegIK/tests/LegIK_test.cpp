@@ -68,11 +68,7 @@ namespace kestrel::module::actuation {
 
             // where those angles put the soles
             const kinematics::RobotModel model = kinematics::parse_urdf_file(nugus::robot_files().urdf);
-            std::array<std::string_view, nugus::SERVO_COUNT> names{};
-            for (std::size_t i = 0; i < names.size(); ++i) {
-                names[i] = nugus::SERVO_TABLE[i].joint;
-            }
-            const kinematics::ServoMap map(model, names);
+            const kinematics::ServoMap map(model, nugus::SERVO_JOINTS);
             kinematics::KinematicsData data(model);
             Eigen::VectorXd q = model.neutral_configuration();
             map.to_model(Eigen::Map<const Eigen::VectorXd>(stand.data(), static_cast<Eigen::Index>(stand.size())), q);

@@ -10,6 +10,7 @@
 
 #include "kestrel/message/input.hpp"
 #include "kestrel/message/motion.hpp"
+#include "kestrel/nugus/RobotFiles.hpp"
 #include "kestrel/nugus/ServoTable.hpp"
 #include "kestrel/script/Script_config.hpp"
 
@@ -28,7 +29,7 @@ namespace kestrel::module::actuation {
     };
 
     Script::Script(Environment environment)
-        : Script(std::move(environment), std::filesystem::path(KESTREL_SOURCE_DIR) / "robot/nugus/scripts") {}
+        : Script(std::move(environment), nugus::robot_files().scripts) {}
 
     Script::Script(Environment environment, std::filesystem::path directory)
         : BehaviourReactor(std::move(environment)), state_(std::make_shared<State>()) {
@@ -49,13 +50,9 @@ namespace kestrel::module::actuation {
                 }
                 if (reason == RunReason::NEW_TASK || !s.timeline) {
                     // a new script starts from where the joints are now
-                    std::array<std::string_view, nugus::SERVO_COUNT> names{};
-                    for (std::size_t i = 0; i < names.size(); ++i) {
-                        names[i] = nugus::SERVO_TABLE[i].name;
-                    }
                     try {
                         const std::array<std::filesystem::path, 1> dirs{s.directory};
-                        const script::Script loaded = script::load_script(script::find_script(task.name, dirs), names);
+                        const script::Script loaded = script::load_script(script::find_script(task.name, dirs), nugus::SERVO_NAMES);
                         s.timeline.emplace(loaded, s.joints, task.duration_modifier);
                     } catch (const std::exception& e) {
                         // a missing or broken script must not hang its parent: report and finish

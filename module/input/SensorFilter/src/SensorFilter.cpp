@@ -71,20 +71,10 @@ namespace kestrel::module::input {
             .field("history", c.history, config::Range{1, 10000});
     }
 
-    namespace {
-        std::array<std::string_view, nugus::SERVO_COUNT> nugus_joints() {
-            std::array<std::string_view, nugus::SERVO_COUNT> joints{};
-            for (std::size_t i = 0; i < nugus::SERVO_COUNT; ++i) {
-                joints[i] = nugus::SERVO_TABLE[i].joint;
-            }
-            return joints;
-        }
-    }  // namespace
-
     struct SensorFilter::State {
         State()
             : model(kinematics::parse_urdf_file(nugus::robot_files().urdf)),
-              map(model, nugus_joints()),
+              map(model, nugus::SERVO_JOINTS),
               data(model),
               q(model.neutral_configuration()),
               torso(model.link_index("torso")),

@@ -12,6 +12,7 @@
 #include "kestrel/math/Rotation.hpp"
 #include "kestrel/message/behaviour.hpp"
 #include "kestrel/message/input.hpp"
+#include "kestrel/nugus/SimRobot.hpp"
 
 namespace kestrel::module::input {
     namespace {
@@ -41,8 +42,8 @@ namespace kestrel::module::input {
 
         Run start() {
             sim::WorldDescription w;
-            w.robot = sim::nugus_robot();
-            w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(-1.0, 0.0, 0.0), sim::nugus_stand_pose()});
+            w.robot = nugus::sim_robot();
+            w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(-1.0, 0.0, 0.0), nugus::stand_pose()});
             Run r;
             r.world = std::make_unique<sim::World>(w);
             r.plant = std::make_unique<PowerPlant>(PowerPlant::stepped());
@@ -91,7 +92,7 @@ namespace kestrel::module::input {
             Eigen::Isometry3d Hft = Eigen::Isometry3d::Identity();
             Hft.linear()          = Eigen::AngleAxisd(-1.5, Eigen::Vector3d::UnitY()).toRotationMatrix();
             Hft.translation()     = Eigen::Vector3d(-1.0, 0.0, 0.15);
-            r.world->place_robot(0, Hft, sim::nugus_stand_pose());
+            r.world->place_robot(0, Hft, nugus::stand_pose());
             lockstep.run_for(0.5);
             ASSERT_FALSE(r.recorder->stability.empty());
             EXPECT_EQ(r.recorder->stability.back(), Stability::FALLEN);

@@ -11,6 +11,7 @@
 #include "kestrel/config/Config.hpp"
 #include "kestrel/framework/Configuration.hpp"
 #include "kestrel/message/platform.hpp"
+#include "kestrel/nugus/SimRobot.hpp"
 
 namespace kestrel::module::platform {
     namespace {
@@ -60,8 +61,8 @@ namespace kestrel::module::platform {
         /// `config_path`: the configuration search path (the first folder holding Simulator.yaml is its root)
         Run start(const std::vector<std::filesystem::path>& config_path, bool limp, bool camera) {
             sim::WorldDescription w;
-            w.robot = sim::nugus_robot();
-            w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(-1.0, 0.0, 0.0), sim::nugus_stand_pose()});
+            w.robot = nugus::sim_robot();
+            w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(-1.0, 0.0, 0.0), nugus::stand_pose()});
             w.ball_position = Eigen::Vector3d(0.0, 0.0, w.ball.radius);
             Run r;
             r.world    = std::make_unique<sim::World>(w);

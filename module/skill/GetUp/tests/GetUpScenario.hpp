@@ -24,6 +24,7 @@
 #include "kestrel/message/motion.hpp"
 #include "kestrel/message/platform.hpp"
 #include "kestrel/nugus/ServoTable.hpp"
+#include "kestrel/nugus/SimRobot.hpp"
 #include "kestrel/script/Script_config.hpp"
 #include "kestrel/sim/RobotSpec.hpp"
 #include "kestrel/sim/World.hpp"
@@ -55,11 +56,7 @@ namespace kestrel::module::skill::test {
 
     /// s, length of a script in `scripts` (the shipped ones by default).
     inline double script_length(const std::string& script, const std::filesystem::path& scripts = default_scripts()) {
-        std::array<std::string_view, nugus::SERVO_COUNT> names{};
-        for (std::size_t i = 0; i < names.size(); ++i) {
-            names[i] = nugus::SERVO_TABLE[i].name;
-        }
-        return script::load_script(scripts / (script + ".yaml"), names).duration();
+        return script::load_script(scripts / (script + ".yaml"), nugus::SERVO_NAMES).duration();
     }
 
     /// The scripts GetUp should play for each case, in order.
@@ -163,7 +160,7 @@ namespace kestrel::module::skill::test {
         }
 
         sim::WorldDescription w;
-        w.robot = sim::nugus_robot();
+        w.robot = nugus::sim_robot();
         w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(-1.0, -2.2, 0.0), q});
         w.ball_position = Eigen::Vector3d(0.0, 2.5, w.ball.radius);
         w.seed          = seed;

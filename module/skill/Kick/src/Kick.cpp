@@ -9,6 +9,7 @@
 #include "kestrel/message/behaviour.hpp"
 #include "kestrel/message/input.hpp"
 #include "kestrel/message/motion.hpp"
+#include "kestrel/nugus/RobotFiles.hpp"
 #include "kestrel/nugus/ServoTable.hpp"
 #include "kestrel/script/Script_config.hpp"
 
@@ -53,14 +54,9 @@ namespace kestrel::module::skill {
                 if (new_kick) {
                     s.rBTt = task.rBTt;
                     // the foot on the ball's side kicks; the script starts from where the joints are
-                    std::array<std::string_view, nugus::SERVO_COUNT> names{};
-                    for (std::size_t i = 0; i < names.size(); ++i) {
-                        names[i] = nugus::SERVO_TABLE[i].name;
-                    }
                     const bool left = task.rBTt.y() > 0.0;
-                    const auto file = std::filesystem::path(KESTREL_SOURCE_DIR) / "robot/nugus/scripts" /
-                                      (left ? "KickLeft.yaml" : "KickRight.yaml");
-                    s.timeline.emplace(script::load_script(file, names), s.joints);
+                    const auto file = nugus::robot_files().scripts / (left ? "KickLeft.yaml" : "KickRight.yaml");
+                    s.timeline.emplace(script::load_script(file, nugus::SERVO_NAMES), s.joints);
                     s.start = powerplant.clock().now();
                     log<INFO>("kicking with the", left ? "left" : "right", "foot");
                 }

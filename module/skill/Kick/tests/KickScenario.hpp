@@ -19,6 +19,7 @@
 #include "kestrel/framework/Configuration.hpp"
 #include "kestrel/message/motion.hpp"
 #include "kestrel/message/platform.hpp"
+#include "kestrel/nugus/SimRobot.hpp"
 
 namespace kestrel::module::skill::test {
 
@@ -84,8 +85,8 @@ namespace kestrel::module::skill::test {
 
     inline KickOutcome kick_from(const Placement& p) {
         sim::WorldDescription w;
-        w.robot = sim::nugus_robot();
-        w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(-2.0, 0.0, 0.0), sim::nugus_stand_pose()});
+        w.robot = nugus::sim_robot();
+        w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(-2.0, 0.0, 0.0), nugus::stand_pose()});
         w.ball_position = Eigen::Vector3d(3.0, 2.5, w.ball.radius);
         sim::World world(w);
 

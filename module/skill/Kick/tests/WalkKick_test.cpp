@@ -12,6 +12,7 @@
 #include "kestrel/message/behaviour.hpp"
 #include "kestrel/message/motion.hpp"
 #include "kestrel/message/platform.hpp"
+#include "kestrel/nugus/SimRobot.hpp"
 
 namespace kestrel::module::skill {
     namespace {
@@ -80,8 +81,8 @@ namespace kestrel::module::skill {
 
         TEST(WalkKick, KickWaitsForTheStepToEndAndStandingThenKicks) {
             sim::WorldDescription w;
-            w.robot = sim::nugus_robot();
-            w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(-1.0, -2.2, 0.0), sim::nugus_stand_pose()});
+            w.robot = nugus::sim_robot();
+            w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(-1.0, -2.2, 0.0), nugus::stand_pose()});
             w.ball_position = Eigen::Vector3d(0.0, 2.5, w.ball.radius);
             sim::World world(w);
 

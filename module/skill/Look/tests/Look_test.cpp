@@ -13,6 +13,7 @@
 #include "kestrel/director/Director.hpp"
 #include "kestrel/framework/Configuration.hpp"
 #include "kestrel/message/motion.hpp"
+#include "kestrel/nugus/SimRobot.hpp"
 
 namespace kestrel::module::skill {
     namespace {
@@ -37,8 +38,8 @@ namespace kestrel::module::skill {
 
         TEST(Look, PointsTheCameraAtAPoint) {
             sim::WorldDescription w;
-            w.robot = sim::nugus_robot();
-            w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(0.0, 0.0, 0.0), sim::nugus_stand_pose()});
+            w.robot = nugus::sim_robot();
+            w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(0.0, 0.0, 0.0), nugus::stand_pose()});
             sim::World world(w);
             // a point on the ground 1.5 m ahead and 0.8 m to the left of the standing robot, in its torso frame
             world.sync();

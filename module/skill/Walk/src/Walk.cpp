@@ -34,14 +34,6 @@ namespace kestrel::module::skill {
 
     namespace {
         constexpr double DT = 0.01;  ///< s, the control period (100 Hz)
-
-        std::array<std::string_view, nugus::SERVO_COUNT> nugus_joints() {
-            std::array<std::string_view, nugus::SERVO_COUNT> j{};
-            for (std::size_t i = 0; i < nugus::SERVO_COUNT; ++i) {
-                j[i] = nugus::SERVO_TABLE[i].joint;
-            }
-            return j;
-        }
     }  // namespace
 
     struct Walk::State {
@@ -49,7 +41,7 @@ namespace kestrel::module::skill {
             : model(kinematics::parse_urdf_file(nugus::robot_files().urdf)),
               engine(walk::WalkConfig{}),
               limiter(walk::WalkConfig{}.acceleration),
-              legs(model, nugus_joints()),
+              legs(model, nugus::SERVO_JOINTS),
               q(nugus::SERVO_COUNT, 0.0) {}
         kinematics::RobotModel model;
         walk::WalkGenerator engine;

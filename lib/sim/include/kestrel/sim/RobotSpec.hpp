@@ -2,7 +2,6 @@
 #pragma once
 
 #include <array>
-#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,7 +31,9 @@ namespace kestrel::sim {
         double upper = 0.0;  ///< rad
     };
 
-    /// Everything the world builder needs to know about one kind of robot.
+    /// Everything the world builder needs to know about one kind of robot. The simulator knows no particular robot:
+    /// robot/common's kestrel::robot::load_robot reads one from a robot folder (kestrel::nugus::sim_robot() for
+    /// robot/nugus), and tests may build one by hand.
     struct RobotSpec {
         /// kinematic tree, masses, joint limits and collision boxes (lib/kinematics' URDF model); shared because it
         /// is immutable and every copy of a world description (World, Simulator, match runner) reads the same one
@@ -49,18 +50,5 @@ namespace kestrel::sim {
         double encoder_resolution = 0.0015339807878856412;  ///< rad per count (2 pi / 4096)
         double foot_friction      = 1.0;                    ///< sliding friction coefficient of the soles on turf
     };
-
-    /// The NUgus of robot/nugus: its URDF, its 20 servos in ServoID order (kestrel::nugus::SERVO_TABLE: joints and
-    /// ranges) with the simulated servo parameters of motion.md §1.7 (mjlab PD gains, effort limits and armature
-    /// per servo model), the encoder resolution, the `imu` frame and the head camera `left_camera` with its
-    /// default lens (640 x 480, 90 degree rectilinear, robot/nugus/camera.yaml).
-    RobotSpec nugus_robot();
-    /// The same with another URDF file (a variant of the NUgus); sim::Error naming the file if it cannot be read,
-    /// is not a valid URDF (kinematics::parse_urdf_file's message) or lacks a NUgus joint.
-    RobotSpec nugus_robot(const std::filesystem::path& urdf);
-
-    /// The standing pose of the NUgus in ServoID order (rad): the mjlab stand keyframe with symmetric legs
-    /// (hip roll +-0.163, hip pitch -0.904, knee 1.20, ankle pitch -0.51, ankle roll -+0.166, arms down).
-    std::vector<double> nugus_stand_pose();
 
 }  // namespace kestrel::sim

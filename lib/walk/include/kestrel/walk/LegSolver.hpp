@@ -25,7 +25,7 @@ namespace kestrel::walk {
     /// after a failure). Writes only the leg entries of a servo-ordered position array. solve() does not allocate.
     class LegSolver {
     public:
-        /// servo_joints: the URDF joint of each servo, in servo order (e.g. nugus::SERVO_TABLE's joint names).
+        /// servo_joints: the URDF joint of each servo, in servo order (e.g. nugus::SERVO_JOINTS).
         /// Throws kinematics::ModelError when a link or joint is missing.
         LegSolver(const kinematics::RobotModel& model,
                   std::span<const std::string_view> servo_joints,

@@ -195,6 +195,24 @@ namespace kestrel::nugus {
         {ServoID::HEAD_PITCH, "HEAD_PITCH", "head_pitch", ServoModel::MX64, -0.6, 1.3, ServoID::HEAD_PITCH, 1, 20},
     }};
 
+    /// The servo names in ServoID order ("R_SHOULDER_PITCH", ...): the script keys. The one list of them.
+    inline constexpr std::array<std::string_view, SERVO_COUNT> SERVO_NAMES = [] {
+        std::array<std::string_view, SERVO_COUNT> names{};
+        for (std::size_t i = 0; i < SERVO_COUNT; ++i) {
+            names[i] = SERVO_TABLE[i].name;
+        }
+        return names;
+    }();
+
+    /// The URDF joint of each servo in ServoID order ("right_shoulder_pitch", ...). The one list of them.
+    inline constexpr std::array<std::string_view, SERVO_COUNT> SERVO_JOINTS = [] {
+        std::array<std::string_view, SERVO_COUNT> joints{};
+        for (std::size_t i = 0; i < SERVO_COUNT; ++i) {
+            joints[i] = SERVO_TABLE[i].joint;
+        }
+        return joints;
+    }();
+
     /// Integer index of a ServoID (0..19).
     constexpr std::size_t index(ServoID id) {
         return static_cast<std::size_t>(id);
