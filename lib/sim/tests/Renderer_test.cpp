@@ -34,7 +34,7 @@ namespace kestrel::sim {
             void SetUp() override {
                 const auto urdf = test::nugus_urdf();
                 if (!urdf) {
-                    GTEST_SKIP() << "no NUgus URDF: neither robot/nugus/nugus.urdf nor ../shared/reference exists";
+                    GTEST_SKIP() << "no NUgus robot folder (kestrel::robot::find_robot)";
                 }
                 world = std::make_unique<World>(scene(*urdf));
                 world->step(250);  // settle onto the feet

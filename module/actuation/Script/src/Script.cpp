@@ -28,8 +28,7 @@ namespace kestrel::module::actuation {
         Clock::time_point start{};
     };
 
-    Script::Script(Environment environment)
-        : Script(std::move(environment), nugus::robot_files().scripts) {}
+    Script::Script(Environment environment) : Script(std::move(environment), nugus::robot_files().scripts) {}
 
     Script::Script(Environment environment, std::filesystem::path directory)
         : BehaviourReactor(std::move(environment)), state_(std::make_shared<State>()) {
@@ -52,7 +51,8 @@ namespace kestrel::module::actuation {
                     // a new script starts from where the joints are now
                     try {
                         const std::array<std::filesystem::path, 1> dirs{s.directory};
-                        const script::Script loaded = script::load_script(script::find_script(task.name, dirs), nugus::SERVO_NAMES);
+                        const script::Script loaded =
+                            script::load_script(script::find_script(task.name, dirs), nugus::SERVO_NAMES);
                         s.timeline.emplace(loaded, s.joints, task.duration_modifier);
                     } catch (const std::exception& e) {
                         // a missing or broken script must not hang its parent: report and finish

@@ -33,7 +33,8 @@ namespace kestrel::module::skill {
     }
 
     namespace {
-        constexpr double DT = 0.01;  ///< s, the control period (100 Hz)
+        /// s, the control period (100 Hz)
+        constexpr double DT = 0.01;
     }  // namespace
 
     struct Walk::State {
