@@ -12,6 +12,7 @@
 #include <numbers>
 #include <string>
 
+#include "DemoJudge.hpp"
 #include "GroundTruthStandIn.hpp"
 #include "HeadIK.hpp"
 #include "Kick.hpp"
@@ -44,25 +45,12 @@ namespace kestrel::demo {
 
     const std::filesystem::path SOURCE = KESTREL_SOURCE_DIR;
 
-    /// What the demo measured.
-    struct Outcome {
-        bool kicked                 = false;  ///< the play reported its kick Done
-        int falls                   = 0;
-        double walked               = 0.0;  ///< m, torso path length on the ground
-        double ball_travel          = 0.0;  ///< m
-        double kick_time            = 0.0;  ///< s from start until the ball was struck
-        double ball_aim_error       = 0.0;  ///< rad between the ball travel and the direction to the goal centre
-        Eigen::Vector3d ball_before = Eigen::Vector3d::Zero();
-        bool struck                 = false;
-        bool finished               = false;  ///< the play is done and the ball has been watched
-    };
-
     /// The demo's root task: stand for a second, then the play; watch the ball after it.
     struct DemoTask {};
 
     /// Runs the demo through the Director: a `DemoTask` root whose provider stands (a walk at zero velocity) for 1 s
     /// and then asks strategy/WalkToBallAndKick to kick towards the goal; when that is Done it lets go of the robot
-    /// and watches the ball for 4 s. Consumes GroundTruth (the judge's own bookkeeping: path, falls, the strike).
+    /// and watches the ball for 4 s. What happened is measured by DemoJudge, from the simulator's truth.
     class Demo : public director::BehaviourReactor {
     public:
         Demo(Environment env, const Eigen::Vector2d& goal, Outcome& outcome) : BehaviourReactor(std::move(env)) {
@@ -97,50 +85,14 @@ namespace kestrel::demo {
                           emit<Task>(std::make_unique<message::strategy::WalkToBallAndKick>(
                               message::strategy::WalkToBallAndKick{goal}));
                       });
-
-            // the judge: path length (every 0.5 s, so the sway of each step does not count), falls, the strike
-            on<Trigger<message::platform::GroundTruth>>().then(
-                "judge", [this, goal, &outcome](const message::platform::GroundTruth& g) {
-                    const Eigen::Vector2d here = g.Hft.translation().head<2>();
-                    if (++ticks_ % 50 == 0) {
-                        outcome.walked += ticks_ > 50 ? (here - last_).norm() : 0.0;
-                        last_ = here;
-                    }
-                    const bool down = g.Hft.linear()(2, 2) < 0.7;
-                    if (down && !was_down_) {
-                        ++outcome.falls;
-                        log<WARN>("the robot fell at", seconds(), "s");
-                    }
-                    was_down_ = down;
-                    if (!outcome.struck && g.vBf.head<2>().norm() > 0.3) {
-                        outcome.struck      = true;
-                        outcome.kick_time   = seconds();
-                        outcome.ball_before = still_ball_;
-                        log<INFO>("ball struck at", outcome.kick_time, "s");
-                    }
-                    if (!outcome.struck) {
-                        still_ball_ = g.rBFf;
-                    }
-                    if (outcome.struck) {
-                        const Eigen::Vector2d moved = (g.rBFf - outcome.ball_before).head<2>();
-                        const Eigen::Vector2d aim   = goal - outcome.ball_before.head<2>();
-                        outcome.ball_travel         = moved.norm();
-                        outcome.ball_aim_error =
-                            std::abs(math::wrap_angle(std::atan2(moved.y(), moved.x()) - std::atan2(aim.y(), aim.x())));
-                    }
-                });
         }
 
     private:
         double seconds() const {
             return std::chrono::duration<double>(powerplant.clock().now().time_since_epoch()).count();
         }
-        double done_at_             = 0.0;
-        bool playing_               = false;
-        long ticks_                 = 0;
-        Eigen::Vector2d last_       = Eigen::Vector2d::Zero();
-        bool was_down_              = false;
-        Eigen::Vector3d still_ball_ = Eigen::Vector3d::Zero();
+        double done_at_ = 0.0;
+        bool playing_   = false;
     };
 
     /// The config folders of the modules the demo installs; each module's file is read from its own folder.
@@ -216,6 +168,7 @@ namespace kestrel::demo {
         plant.install<module::skill::Look>();
         plant.install<module::strategy::WalkToBallAndKick>();
         plant.install<Demo>(goal, outcome);
+        plant.install<DemoJudge>(goal, outcome);
         plant.start();
 
         module::platform::Lockstep lockstep(world);

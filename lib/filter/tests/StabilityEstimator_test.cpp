@@ -28,7 +28,7 @@ namespace kestrel::filter {
             for (int broken = 0; broken < 4; ++broken) {
                 StabilityEstimator e;
                 ASSERT_EQ(hold(e, 50, Balance::UPRIGHT, 0.05, 0.01, true, true), Stance::STANDING);
-                const double tilt = broken == 0 ? 0.4 : 0.05;  // leaning
+                const double tilt = broken == 0 ? 0.6 : 0.05;  // leaning
                 const double rate = broken == 1 ? 0.5 : 0.01;  // swaying
                 const bool left   = broken != 2;               // a foot up
                 const bool right  = broken != 3;

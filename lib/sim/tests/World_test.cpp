@@ -22,6 +22,21 @@ namespace kestrel::sim {
             return w;
         }
 
+        // the same robot without any sensor noise, delay or variation, for tests of exact readings
+        WorldDescription perfect_robot(const std::filesystem::path& urdf) {
+            WorldDescription w = one_robot(urdf);
+            w.noise            = NoiseDescription::perfect();
+            return w;
+        }
+
+        double total_mass(const World& world) {
+            double m = 0.0;
+            for (int b = 0; b < world.model()->nbody; ++b) {
+                m += world.model()->body_mass[b];
+            }
+            return m;
+        }
+
         // the whole simulated state, for bitwise comparison
         std::vector<double> state(const World& world) {
             const mjModel* m = world.model();
@@ -114,7 +129,7 @@ namespace kestrel::sim {
 
         TEST(World, SensorsOfAStandingRobot) {
             KESTREL_NUGUS_OR_SKIP(urdf);
-            World world(one_robot(urdf));
+            World world(perfect_robot(urdf));
             world.step(1000);
             const RawSensors s = world.read_sensors(0);
             EXPECT_NEAR(s.time, 2.0, 1e-9);
@@ -148,6 +163,97 @@ namespace kestrel::sim {
                                   (c.geom2 == "floor" && c.geom1.find("_foot_box") != std::string::npos);
                 EXPECT_TRUE(feet) << c.geom1 << " / " << c.geom2;
             }
+        }
+
+        TEST(World, RealisticNoiseByDefaultAndSeedsMakeDifferentRobots) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            const NoiseDescription n;
+            EXPECT_GT(n.gyroscope_bias, 0.0);
+            EXPECT_GT(n.joint_backlash, 0.0);
+            EXPECT_GT(n.sensor_latency, 0.0);
+            EXPECT_GT(n.control_latency, 0.0);
+            EXPECT_GT(n.mass_variation, 0.0);
+            auto description = one_robot(urdf);
+            description.seed = 3;
+            World a(description), again(description);
+            description.seed = 4;
+            World b(description);
+            World nominal(perfect_robot(urdf));
+            // the seed draws the robot: another seed, another mass; the same seed, the same robot
+            EXPECT_NE(total_mass(a), total_mass(b));
+            EXPECT_EQ(total_mass(a), total_mass(again));
+            EXPECT_NEAR(total_mass(a), total_mass(nominal), 0.05 * total_mass(nominal));
+            for (World* w : {&a, &again, &b, &nominal}) {
+                w->step(500);
+            }
+            const RawSensors ra = a.read_sensors(0), rb = b.read_sensors(0), r0 = nominal.read_sensors(0);
+            EXPECT_EQ(ra.gyroscope, again.read_sensors(0).gyroscope);
+            EXPECT_NE(ra.gyroscope, rb.gyroscope);
+            // the noisy readings stay near the truth: a biased gyro of a still robot, a 1 g accelerometer
+            EXPECT_LT(ra.gyroscope.norm(), 0.1);
+            EXPECT_NEAR(ra.accelerometer.norm(), r0.accelerometer.norm(), 0.5);
+            EXPECT_NE(ra.accelerometer, r0.accelerometer);
+        }
+
+        TEST(World, ServoTargetsActAfterTheControlLatency) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            auto description                  = perfect_robot(urdf);
+            description.noise.control_latency = 0.004;  // two 2 ms steps
+            World world(description);
+            const int actuator = mj_name2id(world.model(), mjOBJ_ACTUATOR, "red1_R_SHOULDER_PITCH");
+            ASSERT_GE(actuator, 0);
+            const double before = world.data()->ctrl[actuator];
+            world.set_servo(0, 0, ServoTarget{0.5, 1.0, true});
+            world.step();
+            EXPECT_EQ(world.data()->ctrl[actuator], before);  // still on the bus
+            world.step();
+            world.step();
+            EXPECT_EQ(world.data()->ctrl[actuator], 0.5);  // arrived
+        }
+
+        TEST(World, ReadingsDescribeTheStateOfSensorLatencyAgo) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            auto description                     = perfect_robot(urdf);
+            description.noise.sensor_latency     = 0.004;  // two steps
+            description.robot.encoder_resolution = 0.0;    // exact angles
+            World world(description);
+            std::vector<std::vector<double>> truth;
+            auto pose = nugus_stand_pose();
+            for (int i = 0; i < 200; ++i) {
+                pose[0] = 1.71 + 0.5 * std::sin(6.0 * world.time());
+                world.set_servo_positions(0, pose);
+                truth.push_back(world.joint_positions(0));
+                world.step();
+            }
+            // the reading after step k is the truth before step k - 1: two steps old
+            const RawSensors s = world.read_sensors(0);
+            EXPECT_EQ(s.joint_position[0], truth[truth.size() - 2][0]);
+            EXPECT_NE(s.joint_position[0], world.joint_positions(0)[0]);
+        }
+
+        TEST(World, GearPlayLagsTheEncoderOnAReversal) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            auto description                     = perfect_robot(urdf);
+            description.noise.joint_backlash     = 0.02;
+            description.robot.encoder_resolution = 0.0;
+            World world(description);
+            auto pose       = nugus_stand_pose();
+            double worst    = 0.0;
+            double last_lag = 0.0;
+            for (int i = 0; i < 1500; ++i) {
+                pose[0] = 1.71 + 0.5 * std::sin(4.0 * world.time());
+                world.set_servo_positions(0, pose);
+                world.step();
+                if (i % 5 == 0) {
+                    const double lag = world.read_sensors(0).joint_position[0] - world.joint_positions(0)[0];
+                    worst            = std::max(worst, std::abs(lag));
+                    last_lag         = lag;
+                }
+            }
+            // never more than half the play off, and off by about that much while the joint moves
+            EXPECT_LE(worst, 0.01 + 1e-12);
+            EXPECT_GT(worst, 0.009);
+            EXPECT_NE(last_lag, 0.0);
         }
 
         TEST(World, TorqueOffIsLimp) {

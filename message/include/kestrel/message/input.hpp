@@ -40,12 +40,11 @@ namespace kestrel::message::input {
         PlantedPhase planted_phase = PlantedPhase::DOUBLE;      ///< from feet[].down
         Eigen::Isometry3d Htw = Eigen::Isometry3d::Identity();  ///< world {w} to torso: the odometry (inverse of Hwt)
         Eigen::Isometry3d Hrw =
-            Eigen::Isometry3d::Identity();  ///< world to robot {r} (torso x-y and yaw on the ground)
-        Eigen::Vector3d vTw            = Eigen::Vector3d::Zero();        ///< (m/s) torso velocity in {w}, low-passed
-        Eigen::Isometry3d Hwp          = Eigen::Isometry3d::Identity();  ///< anchor (planted sole, flattened) in {w}
-        behaviour::Stability stability = behaviour::Stability::UNKNOWN;  ///< FALLEN/FALLING from the IMU, else UNKNOWN
-        /// simulator only: the true torso pose in the field frame {f} at the same instant
-        std::optional<Eigen::Isometry3d> Hft_ground_truth;
+            Eigen::Isometry3d::Identity();                ///< world to robot {r} (torso x-y and yaw on the ground)
+        Eigen::Vector3d vTw   = Eigen::Vector3d::Zero();  ///< (m/s) torso velocity in {w}, low-passed
+        Eigen::Isometry3d Hwp = Eigen::Isometry3d::Identity();  ///< anchor (planted sole, flattened) in {w}
+        /// measured from these readings (filter::StabilityEstimator): FALLEN, FALLING, DYNAMIC, STATIC or STANDING
+        behaviour::Stability stability = behaviour::Stability::UNKNOWN;
     };
 
     /// The last second or so of odometry, so a consumer can ask where the torso was when an image was taken.

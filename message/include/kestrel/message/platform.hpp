@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,8 +45,10 @@ namespace kestrel::message::platform {
         std::array<double, 8> foot_touch{};
     };
 
-    /// One camera image. Pixel (i, j) is column i, row j from the top-left, stored row-major (j * width + i);
-    /// the lens follows visualmesh's pixel convention (pixel centres at (i + 0.5, j + 0.5)).
+    /// One camera image, as a real camera module delivers it: pixels, the lens, and where the camera was at exposure
+    /// as the robot itself knows it (its encoders and its odometry), never the simulator's truth. Pixel (i, j) is
+    /// column i, row j from the top-left, stored row-major (j * width + i); the lens follows visualmesh's pixel
+    /// convention (pixel centres at (i + 0.5, j + 0.5)).
     struct Image {
         Clock::time_point timestamp{};  ///< exposure time (plant clock)
         std::string camera;             ///< camera name, e.g. "head"
@@ -53,17 +56,29 @@ namespace kestrel::message::platform {
         int height = 0;                 ///< px
         std::vector<std::uint8_t> rgb;  ///< (height x width x 3) 8-bit RGB
         visualmesh::Lens lens{};        ///< the lens this image was made with (vision projects with it)
-        /// camera frame {c} (x optical axis, y left, z up) in the torso frame {t} at exposure, from kinematics
+        /// camera frame {c} (x optical axis, y left, z up) in the torso frame {t} at exposure: forward kinematics
+        /// of the head's encoder readings
         Eigen::Isometry3d Htc = Eigen::Isometry3d::Identity();
-        /// simulator only (empty on a robot): per-pixel sim::Label classes (height x width) and distance (m)
-        /// along each pixel's ray to the surface, +infinity where nothing is hit (height x width)
-        std::vector<std::uint8_t> labels;
-        std::vector<float> depth;
-        /// simulator only: ground truth camera frame {c} in the field frame {f} at exposure
-        Eigen::Isometry3d Hfc = Eigen::Isometry3d::Identity();
+        /// world (odometry frame {w}) to camera at exposure, Htc^-1 Htw with the odometry interpolated to the
+        /// exposure time; empty until the odometry covers that time
+        std::optional<Eigen::Isometry3d> Hcw;
     };
 
-    /// Simulator only: ground truth at the time of a RawSensors reading, for tests and for judging estimators.
+    /// Simulator only: the truth behind one Image (same camera and timestamp), for training data, the labels
+    /// stand-in classifier and evaluation. Like GroundTruth, no robot module may read it.
+    struct CameraGroundTruth {
+        Clock::time_point timestamp{};     ///< exposure time of the Image it belongs to
+        std::string camera;                ///< camera name, e.g. "head"
+        int width  = 0;                    ///< px
+        int height = 0;                    ///< px
+        std::vector<std::uint8_t> labels;  ///< (height x width) sim::Label classes; empty unless asked for
+        std::vector<float> depth;  ///< (height x width) m along each ray, +infinity: nothing; empty unless asked
+        Eigen::Isometry3d Hfc = Eigen::Isometry3d::Identity();  ///< true camera frame {c} in the field frame {f}
+    };
+
+    /// Simulator only: ground truth at the time of a RawSensors reading, for tests and for judging estimators. No
+    /// robot module may read it (message/tests/TruthStaysOut_test.cpp checks the sources): only evaluation code and
+    /// stand-ins whose names say so.
     struct GroundTruth {
         Clock::time_point timestamp{};                          ///< plant clock
         Eigen::Isometry3d Hft = Eigen::Isometry3d::Identity();  ///< torso {t} in the field frame {f}

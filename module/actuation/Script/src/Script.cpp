@@ -26,6 +26,7 @@ namespace kestrel::module::actuation {
         std::optional<script::Timeline> timeline;
         std::vector<script::Setpoint> setpoints = std::vector<script::Setpoint>(nugus::SERVO_COUNT);
         Clock::time_point start{};
+        bool played = false;  ///< the current task's script has played to its end
     };
 
     Script::Script(Environment environment) : Script(std::move(environment), nugus::robot_files().scripts) {}
@@ -47,6 +48,12 @@ namespace kestrel::module::actuation {
                 if (s.timeline && continue_on_subtask_done(reason)) {
                     return;
                 }
+                // a script that has played stays Done for its task (a parent may keep the task to hold the pose); a
+                // new task plays anew
+                if (!s.timeline && s.played && reason != RunReason::NEW_TASK) {
+                    emit<Task>(std::make_unique<director::Done>());
+                    return;
+                }
                 if (reason == RunReason::NEW_TASK || !s.timeline) {
                     // a new script starts from where the joints are now
                     try {
@@ -61,12 +68,14 @@ namespace kestrel::module::actuation {
                         emit<Task>(std::make_unique<director::Done>());
                         return;
                     }
-                    s.start = powerplant.clock().now();
+                    s.start  = powerplant.clock().now();
+                    s.played = false;
                     log<INFO>("playing", task.name, "for", s.timeline->duration(), "s");
                 }
                 const double t = std::chrono::duration<double>(powerplant.clock().now() - s.start).count();
                 if (s.timeline->finished(t)) {
                     s.timeline.reset();
+                    s.played = true;
                     emit<Task>(std::make_unique<director::Done>());
                     return;
                 }

@@ -28,16 +28,21 @@ namespace kestrel::module::actuation {
         /// Parent of the script task; writes down when its subtask finished.
         class Parent : public director::BehaviourReactor {
         public:
-            Parent(Environment env, std::string name, std::vector<double>& done) : BehaviourReactor(std::move(env)) {
+            /// keep: the parent holds on to the played script's task (Continue) instead of dropping it
+            Parent(Environment env, std::string name, std::vector<double>& done, bool keep)
+                : BehaviourReactor(std::move(env)) {
                 on<Startup>().then([this] { emit<Task>(std::make_unique<Root>(), 1); });
                 on<Provide<Root>, Needs<message::motion::PlayScript>>().then(
-                    [this, name, &done](const Root&, RunReason reason) {
+                    [this, name, &done, keep](const Root&, RunReason reason) {
                         if (reason == RunReason::NEW_TASK) {
                             emit<Task>(
                                 std::make_unique<message::motion::PlayScript>(message::motion::PlayScript{name, 1.0}));
                         } else if (reason == RunReason::SUBTASK_DONE) {
                             done.push_back(
                                 std::chrono::duration<double>(powerplant.clock().now().time_since_epoch()).count());
+                            if (keep) {
+                                emit<Task>(std::make_unique<director::Continue>());
+                            }
                         }
                     });
             }
@@ -77,13 +82,13 @@ namespace kestrel::module::actuation {
             std::vector<double> done;
             std::vector<Batch> batches;
         };
-        Played play(const std::string& name) {
+        Played play(const std::string& name, bool keep = false) {
             Played run;
             PowerPlant plant(PowerPlant::stepped());
             plant.install<director::Director>();
             plant.install<Script>(script_dir());
             plant.install<Servos>();
-            plant.install<Parent>(name, run.done);
+            plant.install<Parent>(name, run.done, keep);
             plant.install<Recorder>(run.batches);
             plant.start();
             // joints all at 0 when the script starts
@@ -140,6 +145,14 @@ namespace kestrel::module::actuation {
             }
             // nothing after Done
             EXPECT_LE(run.batches.back().time, run.done[0]);
+        }
+
+        TEST(Script, AScriptWhoseTaskIsKeptPlaysOnceAndStaysDone) {
+            const Played run = play("Nod", true);
+            ASSERT_EQ(run.done.size(), 1U);
+            EXPECT_LE(run.done[0], 0.52);
+            ASSERT_FALSE(run.batches.empty());
+            EXPECT_LE(run.batches.back().time, run.done[0]) << "the script started again after its Done";
         }
 
         TEST(Script, AMissingScriptIsDoneAtOnceWithoutServoCommands) {

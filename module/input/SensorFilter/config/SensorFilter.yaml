@@ -22,6 +22,10 @@ fall:
   falling_rate: 0.8          # rad/s
   upright_angle: 0.45        # rad, a fall ends below this tilt ...
   recover_time: 0.5          # s, ... held this long
+stability:                   # the measured stance (lib/filter StabilityEstimator)
+  upright_angle: 0.45        # rad, torso tilt below which it counts as upright (the NUgus stands pitched 0.2-0.35)
+  still_rate: 0.2            # rad/s, gyro magnitude below which the body is still
+  hold_time: 0.3             # s, upright + both feet down + still this long is STANDING (before: STATIC)
 velocity_time_constant: [0.05, 0.05]  # s, low-pass of the torso velocity (x, y)
 reseed_angle: 0.5           # rad, at rest an accelerometer this far off the estimate re-seeds roll/pitch
 reseed_hold: 0.2            # s, the same disagreement at 1 g re-seeds after this long even while the gyro moves

@@ -49,6 +49,11 @@ namespace kestrel::filter {
             .field("upright_angle", c.upright_angle, config::Range{0.0, 3.2}, "rad")
             .field("recover_time", c.recover_time, config::Range{0.0, 10.0}, "s");
     }
+    void read(config::Reader& r, StabilityConfig& c) {
+        r.field("upright_angle", c.upright_angle, config::Range{0.01, 1.5}, "rad")
+            .field("still_rate", c.still_rate, config::Range{0.001, 10.0}, "rad/s")
+            .field("hold_time", c.hold_time, config::Range{0.0, 10.0}, "s");
+    }
 }  // namespace kestrel::filter
 
 namespace kestrel::module::input {
@@ -56,7 +61,6 @@ namespace kestrel::module::input {
     using message::behaviour::Stability;
     using message::input::Sensors;
     using message::input::SensorsHistory;
-    using message::platform::GroundTruth;
     using message::platform::RawSensors;
 
     void read(config::Reader& r, SensorFilterConfig& c) {
@@ -64,12 +68,19 @@ namespace kestrel::module::input {
             .object("yaw", c.fusion.yaw)
             .object("foot_down", c.fusion.foot_down)
             .object("fall", c.fusion.fall)
+            .object("stability", c.fusion.stability)
             .field("velocity_time_constant", c.fusion.velocity_time_constant, config::Range{0.001, 10.0}, "s")
             .field("reseed_angle", c.fusion.reseed_angle, config::Range{0.05, 3.2}, "rad")
             .field("reseed_hold", c.fusion.reseed_hold, config::Range{0.0, 10.0}, "s")
             .field("use_touch_sensors", c.use_touch_sensors)
             .field("history", c.history, config::Range{1, 10000});
     }
+
+    namespace {
+        Stability to_stability(filter::Stance stance) {
+            return Stability(static_cast<Stability::Value>(static_cast<std::uint8_t>(stance)));
+        }
+    }  // namespace
 
     struct SensorFilter::State {
         State()
@@ -89,7 +100,7 @@ namespace kestrel::module::input {
         filter::SensorFusion fusion;
         std::deque<SensorsHistory::Sample> history;
         std::optional<Clock::time_point> last;
-        filter::Balance balance = filter::Balance::UPRIGHT;
+        filter::Stance stance = filter::Stance::DYNAMIC;  ///< the measured stance of the last reading
     };
 
     SensorFilter::SensorFilter(Environment environment)
@@ -103,80 +114,76 @@ namespace kestrel::module::input {
                 state->last.reset();
             });
 
-        on<Trigger<RawSensors>, Optional<With<GroundTruth>>, Single>().then(
-            "filter", [this, state](const RawSensors& raw, const std::shared_ptr<const GroundTruth>& truth) {
-                State& s = *state;
-                if (raw.joint_position.size() != s.map.size()) {
-                    log<WARN>("RawSensors has", raw.joint_position.size(), "joint positions, expected", s.map.size());
-                    return;
-                }
-                // forward kinematics of the encoders: the soles in the torso frame
-                s.map.to_model(Eigen::Map<const Eigen::VectorXd>(raw.joint_position.data(),
-                                                                 static_cast<Eigen::Index>(raw.joint_position.size())),
-                               s.q);
-                kinematics::forward_kinematics(s.model, s.data, s.q);
+        on<Trigger<RawSensors>, Single>().then("filter", [this, state](const RawSensors& raw) {
+            State& s = *state;
+            if (raw.joint_position.size() != s.map.size()) {
+                log<WARN>("RawSensors has", raw.joint_position.size(), "joint positions, expected", s.map.size());
+                return;
+            }
+            // forward kinematics of the encoders: the soles in the torso frame
+            s.map.to_model(Eigen::Map<const Eigen::VectorXd>(raw.joint_position.data(),
+                                                             static_cast<Eigen::Index>(raw.joint_position.size())),
+                           s.q);
+            kinematics::forward_kinematics(s.model, s.data, s.q);
 
-                filter::SensorFusionInput in;
-                in.dt            = s.last ? std::chrono::duration<double>(raw.timestamp - *s.last).count() : 0.0;
-                s.last           = raw.timestamp;
-                in.accelerometer = raw.accelerometer;
-                in.gyroscope     = raw.gyroscope;
-                in.Htl           = kinematics::relative_pose(s.data, s.torso, s.soles[0]);
-                in.Htr           = kinematics::relative_pose(s.data, s.torso, s.soles[1]);
-                if (s.config.use_touch_sensors) {
-                    std::array<double, 2> load{0.0, 0.0};
-                    for (std::size_t c = 0; c < 4; ++c) {
-                        load[0] += raw.foot_touch[c];
-                        load[1] += raw.foot_touch[c + 4];
-                    }
-                    in.foot_load = load;
+            filter::SensorFusionInput in;
+            in.dt            = s.last ? std::chrono::duration<double>(raw.timestamp - *s.last).count() : 0.0;
+            s.last           = raw.timestamp;
+            in.accelerometer = raw.accelerometer;
+            in.gyroscope     = raw.gyroscope;
+            in.Htl           = kinematics::relative_pose(s.data, s.torso, s.soles[0]);
+            in.Htr           = kinematics::relative_pose(s.data, s.torso, s.soles[1]);
+            if (s.config.use_touch_sensors) {
+                std::array<double, 2> load{0.0, 0.0};
+                for (std::size_t c = 0; c < 4; ++c) {
+                    load[0] += raw.foot_touch[c];
+                    load[1] += raw.foot_touch[c + 4];
                 }
-                // quasi-static when the gyro is quiet: the accelerometer then measures gravity alone
-                in.quasi_static = raw.gyroscope.norm() < 0.05;
-                s.fusion.update(in);
+                in.foot_load = load;
+            }
+            // quasi-static when the gyro is quiet: the accelerometer then measures gravity alone
+            in.quasi_static = raw.gyroscope.norm() < 0.05;
+            s.fusion.update(in);
 
-                auto out                      = std::make_unique<Sensors>();
-                out->timestamp                = raw.timestamp;
-                out->accelerometer            = raw.accelerometer;
-                out->gyroscope                = raw.gyroscope;
-                out->servo_position           = raw.joint_position;
-                out->servo_velocity           = raw.joint_velocity;
-                out->Hts                      = {in.Htl, in.Htr};
-                const Eigen::Isometry3d& Hwt  = s.fusion.Hwt();
-                out->feet[0]                  = {s.fusion.left_down(), Hwt * in.Htl};
-                out->feet[1]                  = {s.fusion.right_down(), Hwt * in.Htr};
-                out->planted_phase            = static_cast<message::input::PlantedPhase>(s.fusion.phase());
-                out->Htw                      = Hwt.inverse();
-                out->Hrw                      = s.fusion.Hwr().inverse();
-                out->vTw                      = s.fusion.vTw();
-                out->Hwp                      = s.fusion.Hwp();
-                const filter::Balance balance = s.fusion.balance();
-                out->stability                = balance == filter::Balance::FALLEN    ? Stability::FALLEN
-                                                : balance == filter::Balance::FALLING ? Stability::FALLING
-                                                                                      : Stability::UNKNOWN;
-                if (truth) {
-                    out->Hft_ground_truth = truth->Hft;
-                }
+            auto out                     = std::make_unique<Sensors>();
+            out->timestamp               = raw.timestamp;
+            out->accelerometer           = raw.accelerometer;
+            out->gyroscope               = raw.gyroscope;
+            out->servo_position          = raw.joint_position;
+            out->servo_velocity          = raw.joint_velocity;
+            out->Hts                     = {in.Htl, in.Htr};
+            const Eigen::Isometry3d& Hwt = s.fusion.Hwt();
+            out->feet[0]                 = {s.fusion.left_down(), Hwt * in.Htl};
+            out->feet[1]                 = {s.fusion.right_down(), Hwt * in.Htr};
+            out->planted_phase           = static_cast<message::input::PlantedPhase>(s.fusion.phase());
+            out->Htw                     = Hwt.inverse();
+            out->Hrw                     = s.fusion.Hwr().inverse();
+            out->vTw                     = s.fusion.vTw();
+            out->Hwp                     = s.fusion.Hwp();
+            const filter::Stance stance  = s.fusion.stance();
+            out->stability               = to_stability(stance);
 
-                // the odometry history for image-time lookups
-                s.history.push_back({raw.timestamp, out->Htw});
-                while (s.history.size() > static_cast<std::size_t>(s.config.history)) {
-                    s.history.pop_front();
-                }
-                auto history     = std::make_unique<SensorsHistory>();
-                history->samples = {s.history.begin(), s.history.end()};
+            // the odometry history for image-time lookups
+            s.history.push_back({raw.timestamp, out->Htw});
+            while (s.history.size() > static_cast<std::size_t>(s.config.history)) {
+                s.history.pop_front();
+            }
+            auto history     = std::make_unique<SensorsHistory>();
+            history->samples = {s.history.begin(), s.history.end()};
 
-                emit(std::move(out));
-                emit(std::move(history));
+            emit(std::move(out));
+            emit(std::move(history));
 
-                // stability changes of the fall detector: the start of a fall and the recovery from one
-                if (balance != s.balance) {
-                    s.balance = balance;
-                    emit(std::make_unique<Stability>(balance == filter::Balance::FALLEN    ? Stability::FALLEN
-                                                     : balance == filter::Balance::FALLING ? Stability::FALLING
-                                                                                           : Stability::STANDING));
-                }
-            });
+            // the Director's Stability state: the start of a fall, and standing once it is measured (a skill
+            // announces DYNAMIC when it starts moving; nobody but the measurement says STANDING)
+            const bool report =
+                stance != s.stance && (stance == filter::Stance::FALLING || stance == filter::Stance::FALLEN ||
+                                       stance == filter::Stance::STANDING);
+            s.stance = stance;
+            if (report) {
+                emit(std::make_unique<Stability>(to_stability(stance)));
+            }
+        });
     }
 
 }  // namespace kestrel::module::input

@@ -14,12 +14,13 @@ namespace kestrel::module::input {
 
     /// SensorFilter: the robot's own body state from its raw sensors (lib/filter SensorFusion): forward kinematics
     /// of the servo encoders, foot-down from the touch sensors with hysteresis (kinematic height rule when the
-    /// platform has none), Mahony roll and pitch, yaw fusion, anchor-point odometry, fall detection.
+    /// platform has none), Mahony roll and pitch, yaw fusion, anchor-point odometry, fall detection and the measured
+    /// stance (upright, both feet down and still for a hold time is STANDING). It reads nothing but the sensors.
     ///
-    /// Consumes: message::platform::RawSensors (Trigger), message::platform::GroundTruth (Optional, simulator)
-    /// Emits:    message::input::Sensors every raw reading, message::input::SensorsHistory with it,
-    ///           message::behaviour::Stability FALLING / FALLEN when a fall starts, STANDING when the robot is
-    ///           upright again after one
+    /// Consumes: message::platform::RawSensors (Trigger)
+    /// Emits:    message::input::Sensors every raw reading (with the measured stance), message::input::SensorsHistory
+    ///           with it, message::behaviour::Stability when the measured stance becomes FALLING, FALLEN or
+    ///           STANDING (the only source of STANDING; skills announce DYNAMIC themselves)
     /// Config:   config/SensorFilter.yaml (SensorFilterConfig)
     class SensorFilter : public Reactor {
     public:

@@ -12,6 +12,7 @@
 #include "kestrel/math/Rotation.hpp"
 #include "kestrel/message/behaviour.hpp"
 #include "kestrel/message/input.hpp"
+#include "kestrel/message/platform.hpp"
 #include "kestrel/nugus/SimRobot.hpp"
 
 namespace kestrel::module::input {
@@ -28,8 +29,12 @@ namespace kestrel::module::input {
                 on<Trigger<Sensors>>().then([this](const Sensors& s) { sensors.push_back(s); });
                 on<Trigger<SensorsHistory>>().then([this](const SensorsHistory& h) { history = h; });
                 on<Trigger<Stability>>().then([this](const Stability& s) { stability.push_back(s); });
+                // the test's own judge: the simulator's truth at each reading
+                on<Trigger<message::platform::GroundTruth>>().then(
+                    [this](const message::platform::GroundTruth& g) { truth = g; });
             }
             std::vector<Sensors> sensors;
+            message::platform::GroundTruth truth;
             SensorsHistory history;
             std::vector<Stability> stability;
         };
@@ -40,8 +45,10 @@ namespace kestrel::module::input {
             Recorder* recorder = nullptr;
         };
 
-        Run start() {
+        // the NUgus standing, with the realistic sensor noise and robot variation of `seed`
+        Run start(std::uint64_t seed) {
             sim::WorldDescription w;
+            w.seed  = seed;
             w.robot = nugus::sim_robot();
             w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(-1.0, 0.0, 0.0), nugus::stand_pose()});
             Run r;
@@ -57,34 +64,72 @@ namespace kestrel::module::input {
         }
 
         TEST(SensorFilter, StandingRobotHasBothFeetDownAndTheTrueAttitude) {
-            auto r = start();
+            std::vector<double> roll_errors;
+            for (const std::uint64_t seed : {11U, 12U}) {
+                auto r = start(seed);
+                platform::Lockstep lockstep(*r.world);
+                lockstep.add(*r.plant);
+                lockstep.run_for(1.5);
+                const auto& sensors = r.recorder->sensors;
+                ASSERT_GE(sensors.size(), 149U);
+                const Sensors& last = sensors.back();
+                EXPECT_TRUE(last.feet[0].down);
+                EXPECT_TRUE(last.feet[1].down);
+                EXPECT_EQ(last.planted_phase, message::input::PlantedPhase::DOUBLE);
+                // roll and pitch against the simulator, the torso height above the soles against the true height;
+                // a 2-sigma gyro bias (0.01 rad/s) against the standing Mahony gain (0.8/s) holds the attitude about
+                // 0.0125 rad off until the bias integral has learnt it, and the accelerometer's bias adds 0.005 rad
+                const Eigen::Isometry3d& Hft = r.recorder->truth.Hft;
+                ASSERT_EQ(r.recorder->truth.timestamp, last.timestamp);
+                const Eigen::Vector3d truth = math::rotation_to_rpy(Hft.linear());
+                const Eigen::Vector3d est   = math::rotation_to_rpy(last.Htw.inverse().linear());
+                EXPECT_NEAR(est.x(), truth.x(), 0.03) << "seed " << seed;
+                EXPECT_NEAR(est.y(), truth.y(), 0.03) << "seed " << seed;
+                EXPECT_NEAR(last.Htw.inverse().translation().z(), Hft.translation().z(), 0.01) << "seed " << seed;
+                roll_errors.push_back(est.x() - truth.x());
+                // standing still on both feet, measured: STANDING, announced once
+                EXPECT_EQ(last.stability, Stability::STANDING) << "seed " << seed;
+                ASSERT_EQ(r.recorder->stability.size(), 1U) << "seed " << seed;
+                EXPECT_EQ(r.recorder->stability.front(), Stability::STANDING);
+                if (seed != 11U) {
+                    continue;
+                }
+                // history: the newest sample is the latest odometry, and an in-between time interpolates
+                ASSERT_EQ(r.recorder->history.samples.size(), 100U);
+                EXPECT_TRUE(r.recorder->history.Htw_at(last.timestamp)->isApprox(last.Htw));
+                EXPECT_TRUE(r.recorder->history.Htw_at(last.timestamp - 15ms).has_value());
+                EXPECT_FALSE(r.recorder->history.Htw_at(last.timestamp + 1ms).has_value());
+            }
+            // the seeds are different robots with different sensors: the estimates differ
+            ASSERT_EQ(roll_errors.size(), 2U);
+            EXPECT_NE(roll_errors[0], roll_errors[1]);
+        }
+
+        TEST(SensorFilter, StandingIsMeasuredAgainOnlyOnceTheRobotIsUpAndStill) {
+            auto r = start(13);
             platform::Lockstep lockstep(*r.world);
             lockstep.add(*r.plant);
-            lockstep.run_for(1.5);
-            const auto& sensors = r.recorder->sensors;
-            ASSERT_GE(sensors.size(), 149U);
-            const Sensors& last = sensors.back();
-            EXPECT_TRUE(last.feet[0].down);
-            EXPECT_TRUE(last.feet[1].down);
-            EXPECT_EQ(last.planted_phase, message::input::PlantedPhase::DOUBLE);
-            ASSERT_TRUE(last.Hft_ground_truth.has_value());
-            // roll and pitch against the simulator, the torso height above the soles against the true height
-            const Eigen::Vector3d truth = math::rotation_to_rpy(last.Hft_ground_truth->linear());
-            const Eigen::Vector3d est   = math::rotation_to_rpy(last.Htw.inverse().linear());
-            EXPECT_NEAR(est.x(), truth.x(), 0.01);
-            EXPECT_NEAR(est.y(), truth.y(), 0.01);
-            EXPECT_NEAR(last.Htw.inverse().translation().z(), last.Hft_ground_truth->translation().z(), 0.01);
-            EXPECT_EQ(last.stability, Stability::UNKNOWN);
-            EXPECT_TRUE(r.recorder->stability.empty());
-            // history: the newest sample is the latest odometry, and an in-between time interpolates
-            ASSERT_EQ(r.recorder->history.samples.size(), 100U);
-            EXPECT_TRUE(r.recorder->history.Htw_at(last.timestamp)->isApprox(last.Htw));
-            EXPECT_TRUE(r.recorder->history.Htw_at(last.timestamp - 15ms).has_value());
-            EXPECT_FALSE(r.recorder->history.Htw_at(last.timestamp + 1ms).has_value());
+            lockstep.run_for(1.0);
+            ASSERT_EQ(r.recorder->sensors.back().stability, Stability::STANDING);
+            // laid on its back: FALLEN, and lying still is never STANDING
+            Eigen::Isometry3d Hft = Eigen::Isometry3d::Identity();
+            Hft.linear()          = Eigen::AngleAxisd(-1.5, Eigen::Vector3d::UnitY()).toRotationMatrix();
+            Hft.translation()     = Eigen::Vector3d(-1.0, 0.0, 0.15);
+            r.world->place_robot(0, Hft, nugus::stand_pose());
+            lockstep.run_for(2.0);
+            EXPECT_EQ(r.recorder->sensors.back().stability, Stability::FALLEN);
+            EXPECT_EQ(r.recorder->stability.back(), Stability::FALLEN);
+            // stood up by hand: the fall ends after its recovery time, STANDING after the hold time on top
+            r.world->place_robot(0, Eigen::Vector3d(-1.0, 0.0, 0.0), nugus::stand_pose());
+            lockstep.run_for(0.4);
+            EXPECT_NE(r.recorder->sensors.back().stability, Stability::STANDING);
+            lockstep.run_for(1.0);
+            EXPECT_EQ(r.recorder->sensors.back().stability, Stability::STANDING);
+            EXPECT_EQ(r.recorder->stability.back(), Stability::STANDING);
         }
 
         TEST(SensorFilter, DetectsAFallWithinHalfASecond) {
-            auto r = start();
+            auto r = start(14);
             platform::Lockstep lockstep(*r.world);
             lockstep.add(*r.plant);
             lockstep.run_for(0.5);

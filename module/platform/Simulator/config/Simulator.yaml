@@ -1,6 +1,6 @@
 # Simulator platform: how often one robot's sensors and head camera are reported to its plant.
 sensor_period: 0.01       # s, RawSensors (and GroundTruth) rate: 100 Hz
 camera_period: 0.0333333  # s, head camera Image rate (30 Hz); 0 turns the camera off
-labels: false             # also render per-pixel class labels into each Image (simulator only)
-depth: false              # also render per-pixel depth into each Image (simulator only)
-ground_truth: true        # emit GroundTruth with every RawSensors
+labels: false             # render per-pixel class labels into each CameraGroundTruth
+depth: false              # render per-pixel depth into each CameraGroundTruth
+ground_truth: true        # emit GroundTruth with every RawSensors and CameraGroundTruth with every Image

@@ -8,10 +8,16 @@
 #include "Lockstep.hpp"
 #include "kestrel/config/Config.hpp"
 #include "kestrel/framework/Configuration.hpp"
+#include "kestrel/kinematics/ForwardKinematics.hpp"
+#include "kestrel/kinematics/KinematicsData.hpp"
+#include "kestrel/kinematics/ServoMap.hpp"
+#include "kestrel/message/input.hpp"
 #include "kestrel/message/platform.hpp"
 
 namespace kestrel::module::platform {
 
+    using message::input::SensorsHistory;
+    using message::platform::CameraGroundTruth;
     using message::platform::GroundTruth;
     using message::platform::Image;
     using message::platform::RawSensors;
@@ -25,13 +31,43 @@ namespace kestrel::module::platform {
             .field("ground_truth", c.ground_truth);
     }
 
+    namespace {
+        std::vector<std::string_view> joint_names(const sim::RobotSpec& robot) {
+            std::vector<std::string_view> names;
+            for (const auto& servo : robot.servos) {
+                names.emplace_back(servo.joint);
+            }
+            return names;
+        }
+
+        /// s: an image this much newer than the newest odometry sample still takes that sample's pose
+        constexpr auto ODOMETRY_HOLD = std::chrono::milliseconds(20);
+    }  // namespace
+
     struct Simulator::State {
-        State(sim::World& w, int r, sim::Renderer* renderer_) : world(w), robot(r), renderer(renderer_) {}
+        State(sim::World& w, int r, sim::Renderer* renderer_)
+            : world(w),
+              robot(r),
+              renderer(renderer_),
+              model(*w.description().robot.model),
+              map(model, joint_names(w.description().robot)),
+              data(model),
+              q(model.neutral_configuration()),
+              torso(0),
+              camera(model.link_index(w.description().robot.camera_link)) {}
         sim::World& world;
         int robot;
         sim::Renderer* renderer;
         std::mutex mutex;  // the world is shared by the reactions (a threaded plant may run them concurrently)
         SimulatorConfig config;
+        // the camera's pose from the robot's own encoder readings, as a camera module on the robot computes it
+        const kinematics::RobotModel& model;
+        kinematics::ServoMap map;
+        kinematics::KinematicsData data;
+        Eigen::VectorXd q;
+        int torso;                     ///< the root link
+        int camera;                    ///< the camera link
+        std::vector<double> encoders;  ///< rad, servo order: the last reading the sensors reaction reported
     };
 
     Simulator::Simulator(Environment environment, sim::World& world, int robot, sim::Renderer* renderer)
@@ -80,6 +116,7 @@ namespace kestrel::module::platform {
                 raw->joint_position     = s.joint_position;
                 raw->joint_velocity     = s.joint_velocity;
                 raw->foot_touch         = s.foot_touch;
+                state->encoders         = s.joint_position;
                 if (state->config.ground_truth) {
                     truth            = std::make_unique<GroundTruth>();
                     truth->timestamp = raw->timestamp;
@@ -95,27 +132,58 @@ namespace kestrel::module::platform {
             }
         });
 
-        // the head camera at the camera rate, with the camera pose at exposure
+        // the head camera at the camera rate, with the camera pose at exposure as the robot knows it: forward
+        // kinematics of its latest encoder readings, and its odometry at the exposure time
         if (renderer != nullptr && state->config.camera_period > 0.0) {
-            on<Every<>>(period(state->config.camera_period)).then("camera", [this, state] {
-                auto image = std::make_unique<Image>();
-                {
-                    const std::lock_guard lock(state->mutex);
-                    const sim::Channels channels{true, state->config.labels, state->config.depth};
-                    sim::CameraFrame f = state->renderer->render_camera(state->robot, channels);
-                    image->timestamp   = Lockstep::to_clock(f.time);
-                    image->camera      = "head";
-                    image->width       = f.width;
-                    image->height      = f.height;
-                    image->rgb         = std::move(f.rgb);
-                    image->labels      = std::move(f.labels);
-                    image->depth       = std::move(f.depth);
-                    image->lens        = state->world.description().robot.lens;
-                    image->Hfc         = f.Hfc;
-                    image->Htc         = state->world.Hft(state->robot).inverse() * f.Hfc;
-                }
-                emit(std::move(image));
-            });
+            on<Every<>, Optional<With<SensorsHistory>>>(period(state->config.camera_period))
+                .then("camera", [this, state](const std::shared_ptr<const SensorsHistory>& odometry) {
+                    auto image = std::make_unique<Image>();
+                    std::unique_ptr<CameraGroundTruth> truth;
+                    {
+                        const std::lock_guard lock(state->mutex);
+                        State& s = *state;
+                        const sim::Channels channels{true, s.config.labels, s.config.depth};
+                        sim::CameraFrame f = s.renderer->render_camera(s.robot, channels);
+                        image->timestamp   = Lockstep::to_clock(f.time);
+                        image->camera      = "head";
+                        image->width       = f.width;
+                        image->height      = f.height;
+                        image->rgb         = std::move(f.rgb);
+                        image->lens        = s.world.description().robot.lens;
+                        if (s.encoders.size() == s.map.size()) {
+                            s.map.to_model(Eigen::Map<const Eigen::VectorXd>(
+                                               s.encoders.data(), static_cast<Eigen::Index>(s.encoders.size())),
+                                           s.q);
+                        }
+                        kinematics::forward_kinematics(s.model, s.data, s.q);
+                        image->Htc = kinematics::relative_pose(s.data, s.torso, s.camera);
+                        if (odometry && !odometry->samples.empty()) {
+                            std::optional<Eigen::Isometry3d> Htw = odometry->Htw_at(image->timestamp);
+                            const auto& newest                   = odometry->samples.back();
+                            if (!Htw && image->timestamp > newest.time &&
+                                image->timestamp - newest.time <= ODOMETRY_HOLD) {
+                                Htw = newest.Htw;
+                            }
+                            if (Htw) {
+                                image->Hcw = image->Htc.inverse() * *Htw;
+                            }
+                        }
+                        if (s.config.ground_truth) {
+                            truth            = std::make_unique<CameraGroundTruth>();
+                            truth->timestamp = image->timestamp;
+                            truth->camera    = image->camera;
+                            truth->width     = f.width;
+                            truth->height    = f.height;
+                            truth->labels    = std::move(f.labels);
+                            truth->depth     = std::move(f.depth);
+                            truth->Hfc       = f.Hfc;
+                        }
+                    }
+                    emit(std::move(image));
+                    if (truth) {
+                        emit(std::move(truth));
+                    }
+                });
         }
     }
 

@@ -15,12 +15,17 @@ namespace kestrel::module::platform {
 
     /// Simulator: one robot's platform in a simulated world (lib/sim). It turns servo targets into the world's
     /// actuator commands and the world's sensors and head camera into messages. Time is the plant's simulated
-    /// clock, which a Lockstep keeps equal to physics time, so a run is reproducible.
+    /// clock, which a Lockstep keeps equal to physics time, so a run is reproducible. The robot's messages carry only
+    /// what a real robot could know: the camera pose comes from the encoders and the odometry, never from the truth,
+    /// which goes out in messages of its own (GroundTruth, CameraGroundTruth) that only evaluation code and stand-ins
+    /// read.
     ///
-    /// Consumes: message::platform::ServoTargets (Trigger) -> sim::World::set_servo
+    /// Consumes: message::platform::ServoTargets (Trigger) -> sim::World::set_servo;
+    ///           message::input::SensorsHistory (Optional, the odometry for Image::Hcw)
     /// Emits:    message::platform::RawSensors every sensor_period,
     ///           message::platform::GroundTruth with it (ground_truth: true),
-    ///           message::platform::Image of the head camera every camera_period (when a Renderer is given)
+    ///           message::platform::Image of the head camera every camera_period (when a Renderer is given), and
+    ///           message::platform::CameraGroundTruth with it (labels, depth, true pose; ground_truth: true)
     /// Config:   config/Simulator.yaml (SimulatorConfig); periods are read once at install, the other keys reload
     class Simulator : public Reactor {
     public:
@@ -37,9 +42,9 @@ namespace kestrel::module::platform {
     struct SimulatorConfig {
         double sensor_period = 0.01;        ///< s, > 0
         double camera_period = 1.0 / 30.0;  ///< s, 0 = no camera
-        bool labels          = false;       ///< render labels into Image
-        bool depth           = false;       ///< render depth into Image
-        bool ground_truth    = true;        ///< emit GroundTruth with RawSensors
+        bool labels          = false;       ///< render labels into CameraGroundTruth
+        bool depth           = false;       ///< render depth into CameraGroundTruth
+        bool ground_truth    = true;        ///< emit GroundTruth with RawSensors, CameraGroundTruth with Image
     };
     void read(config::Reader& reader, SimulatorConfig& config);
 

@@ -10,6 +10,7 @@
 #include "Lockstep.hpp"
 #include "kestrel/config/Config.hpp"
 #include "kestrel/framework/Configuration.hpp"
+#include "kestrel/message/input.hpp"
 #include "kestrel/message/platform.hpp"
 #include "kestrel/nugus/SimRobot.hpp"
 
@@ -17,6 +18,8 @@ namespace kestrel::module::platform {
     namespace {
 
         using namespace std::chrono_literals;
+        using message::input::SensorsHistory;
+        using message::platform::CameraGroundTruth;
         using message::platform::GroundTruth;
         using message::platform::Image;
         using message::platform::RawSensors;
@@ -44,10 +47,13 @@ namespace kestrel::module::platform {
                 });
                 on<Trigger<Image>>().then([this](const Image& i) { images.push_back(i); });
                 on<Trigger<GroundTruth>>().then([this](const GroundTruth& g) { truth.push_back(g); });
+                on<Trigger<CameraGroundTruth>>().then(
+                    [this](const CameraGroundTruth& g) { camera_truth.push_back(g); });
             }
             std::vector<RawSensors> sensors;
             std::vector<Image> images;
             std::vector<GroundTruth> truth;
+            std::vector<CameraGroundTruth> camera_truth;
             bool sent = false;
         };
 
@@ -98,15 +104,58 @@ namespace kestrel::module::platform {
             const Image& last = images.back();
             EXPECT_EQ(last.width, 640);
             EXPECT_EQ(last.rgb.size(), 640U * 480U * 3U);
-            EXPECT_TRUE(last.labels.empty());  // off in the default config
             EXPECT_EQ(last.lens.focal_length, r.world->description().robot.lens.focal_length);
-            // the camera pose at exposure: torso pose times Htc is the ground-truth camera pose
+            // no odometry in this plant: the image cannot say where the camera is in the world
+            EXPECT_FALSE(last.Hcw.has_value());
+            // the truth behind each image comes apart, with no labels or depth unless asked for
+            ASSERT_EQ(r.controller->camera_truth.size(), images.size());
+            const CameraGroundTruth& seen = r.controller->camera_truth.back();
+            EXPECT_EQ(seen.timestamp, last.timestamp);
+            EXPECT_TRUE(seen.labels.empty());
+            EXPECT_TRUE(seen.depth.empty());
+            // the camera pose at exposure from the encoders: the true torso pose times Htc is the true camera pose
+            // up to the encoders' noise, play and quantisation (a few mrad)
             const auto truth_at = std::find_if(r.controller->truth.begin(),
                                                r.controller->truth.end(),
                                                [&](const GroundTruth& g) { return g.timestamp == last.timestamp; });
             ASSERT_NE(truth_at, r.controller->truth.end()) << "the last image and sensor reading are both at 1 s";
-            EXPECT_TRUE((truth_at->Hft * last.Htc).isApprox(last.Hfc, 1e-9));
+            const Eigen::Isometry3d Hfc = truth_at->Hft * last.Htc;
+            EXPECT_LT((Hfc.translation() - seen.Hfc.translation()).norm(), 0.005);
+            EXPECT_LT(Eigen::AngleAxisd(Hfc.linear().transpose() * seen.Hfc.linear()).angle(), 0.01);
+            EXPECT_FALSE(Hfc.isApprox(seen.Hfc, 1e-9)) << "an exact pose can only have come from the truth";
             EXPECT_GT(last.Htc.translation().z(), 0.25);  // the head camera is above the torso origin
+        }
+
+        // a stand-in odometry: the world frame is the torso frame moved by a fixed pose, reported every reading
+        class FixedOdometry : public Reactor {
+        public:
+            explicit FixedOdometry(Environment env) : Reactor(std::move(env)) {
+                on<Trigger<RawSensors>>().then([this](const RawSensors& raw) {
+                    samples_.push_back({raw.timestamp, HTW});
+                    auto history     = std::make_unique<SensorsHistory>();
+                    history->samples = samples_;
+                    emit(std::move(history));
+                });
+            }
+            static inline const Eigen::Isometry3d HTW =
+                Eigen::Translation3d(0.1, -0.2, -0.45) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());
+
+        private:
+            std::vector<SensorsHistory::Sample> samples_;
+        };
+
+        TEST(Simulator, ImagesCarryTheCameraPoseFromTheOdometryAtExposure) {
+            auto r = start({CONFIG}, false, true);
+            r.plant->install<FixedOdometry>();
+            Lockstep lockstep(*r.world);
+            lockstep.add(*r.plant);
+            lockstep.run_for(0.5);
+            const auto& images = r.controller->images;
+            ASSERT_GE(images.size(), 10U);
+            for (const Image& image : images) {
+                ASSERT_TRUE(image.Hcw.has_value()) << "at " << image.timestamp.time_since_epoch().count();
+                EXPECT_TRUE(image.Hcw->isApprox(image.Htc.inverse() * FixedOdometry::HTW, 1e-12));
+            }
         }
 
         TEST(Simulator, ServoTargetsMoveTheRobot) {

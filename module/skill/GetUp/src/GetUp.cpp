@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "GetUp.hpp"
 
+#include <chrono>
+#include <cstdint>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -15,8 +17,12 @@ namespace kestrel::module::skill {
     using message::motion::PlayScript;
     using GetUpTask = message::motion::GetUp;
 
-    /// rolls towards the back before a get-up is given up (the sensor filter asks again while FALLEN)
+    /// rolls towards the back before a get-up attempt is given up
     constexpr int MAX_ROLLS = 3;
+    /// get-up scripts played before GetUp stops trying and only waits for someone to stand it up
+    constexpr int MAX_ATTEMPTS = 3;
+    /// s after a get-up script has played within which the sensors must measure STANDING, else it failed
+    constexpr double SETTLE_TIME = 2.0;
     /// weight of each new accelerometer reading in the low-pass (100 Hz readings: about 50 ms time constant)
     constexpr double GRAVITY_ALPHA = 0.2;
     /// m/s^2, below this the specific force says nothing about which way is down
@@ -31,11 +37,17 @@ namespace kestrel::module::skill {
     }
 
     struct GetUp::State {
+        /// where the skill is in one task: a script playing, waiting for the sensors to agree, or out of tries
+        enum class Phase : std::uint8_t { PLAYING, SETTLING, GAVE_UP };
         Eigen::Matrix3d Rwt     = Eigen::Matrix3d::Identity();  ///< torso in world, latest estimate
         Eigen::Vector3d force_t = Eigen::Vector3d::Zero();      ///< (m/s^2) low-passed specific force in {t}
         bool has_force          = false;
-        bool rolling            = false;  ///< the current script is a roll towards the back
-        int rolls               = 0;      ///< rolls played for this task
+        Stability stance;  ///< the sensor filter's measured stance, latest reading
+        Phase phase  = Phase::PLAYING;
+        bool rolling = false;              ///< the current script is a roll towards the back
+        int rolls    = 0;                  ///< rolls played in this attempt
+        int attempts = 0;                  ///< get-up scripts played for this task
+        Clock::time_point settle_start{};  ///< when the last get-up script ended
     };
 
     GetUp::GetUp(Environment environment)
@@ -48,25 +60,12 @@ namespace kestrel::module::skill {
                                    ? Eigen::Vector3d(state->force_t + GRAVITY_ALPHA * (s.accelerometer - state->force_t))
                                    : s.accelerometer;
             state->has_force = true;
+            state->stance    = s.stability;
         });
 
-        on<Provide<GetUpTask>, Needs<PlayScript>>().then("get up", [this, state](const GetUpTask&, RunReason reason) {
+        // the script for the way the torso lies now (after a roll: where the roll ended); false when out of rolls
+        auto play_for_lying = [this, state]() {
             State& s = *state;
-            if (reason == RunReason::SUBTASK_DONE && !s.rolling) {
-                // the get-up script has played: standing again
-                emit(std::make_unique<Stability>(Stability::STANDING));
-                emit<Task>(std::make_unique<director::Done>());
-                return;
-            }
-            if (reason != RunReason::NEW_TASK && reason != RunReason::SUBTASK_DONE) {
-                return;  // keep the running script
-            }
-            if (reason == RunReason::NEW_TASK) {
-                emit(std::make_unique<Stability>(Stability::FALLEN));
-                s.rolls = 0;
-            }
-
-            // the script for the way the torso lies now (after a roll: where the roll ended)
             // (before the first reading force_t is zero, and lying_from falls back to the attitude)
             const filter::Lying lying = lying_from(s.force_t, s.Rwt);
             std::string name;
@@ -88,16 +87,69 @@ namespace kestrel::module::skill {
                     name = "Relax";
                     break;
             }
-            // a side rolls onto the back first, but a robot that keeps lying on its side gives up after a few tries
+            // a side rolls onto the back first, but a robot that keeps lying on its side stops rolling
             s.rolling = name == "RollSideToBack";
             if (s.rolling && ++s.rolls > MAX_ROLLS) {
-                log<WARN>("still", filter::to_string(lying), "after", MAX_ROLLS, "rolls: giving up this get-up");
-                emit<Task>(std::make_unique<director::Done>());
-                return;
+                log<WARN>("still", filter::to_string(lying), "after", MAX_ROLLS, "rolls");
+                return false;
             }
+            if (!s.rolling) {
+                ++s.attempts;
+            }
+            s.phase = State::Phase::PLAYING;
             log<INFO>("lying", filter::to_string(lying), "->", name);
             emit<Task>(std::make_unique<PlayScript>(PlayScript{name, 1.0}));
-        });
+            return true;
+        };
+        auto give_up = [this, state]() {
+            state->phase = State::Phase::GAVE_UP;
+            log<WARN>("not standing after", state->attempts, "get-up attempts: waiting to be stood up");
+            emit<Task>(std::make_unique<director::Continue>());
+        };
+
+        // Done only when the sensors measure STANDING; a script that ended proves nothing
+        on<Provide<GetUpTask>, Needs<PlayScript>, Every<20, Per<std::chrono::seconds>>>().then(
+            "get up", [this, state, play_for_lying, give_up](const GetUpTask&, RunReason reason) {
+                State& s = *state;
+                if (reason == RunReason::NEW_TASK) {
+                    s.rolls    = 0;
+                    s.attempts = 0;
+                    if (!play_for_lying()) {
+                        give_up();
+                    }
+                    return;
+                }
+                if (reason == RunReason::SUBTASK_DONE && s.phase == State::Phase::PLAYING) {
+                    if (s.rolling) {
+                        // the roll has played: classify again from where it ended
+                        if (!play_for_lying()) {
+                            give_up();
+                        }
+                        return;
+                    }
+                    // the get-up script has played; hold its last frame until the sensors agree
+                    s.phase        = State::Phase::SETTLING;
+                    s.settle_start = powerplant.clock().now();
+                    emit<Task>(std::make_unique<director::Continue>());
+                    return;
+                }
+                if (s.phase != State::Phase::PLAYING && s.stance == Stability::STANDING) {
+                    log<INFO>("standing, measured, after", s.attempts, "get-up attempt(s)");
+                    emit<Task>(std::make_unique<director::Done>());
+                    return;
+                }
+                const double settled = std::chrono::duration<double>(powerplant.clock().now() - s.settle_start).count();
+                if (s.phase == State::Phase::SETTLING && settled > SETTLE_TIME) {
+                    // the script ended but the robot is not up: try again from how it lies now
+                    log<WARN>("get-up attempt", s.attempts, "failed: the sensors say", to_string(s.stance));
+                    s.rolls = 0;
+                    if (s.attempts >= MAX_ATTEMPTS || !play_for_lying()) {
+                        give_up();
+                    }
+                    return;
+                }
+                emit<Task>(std::make_unique<director::Continue>());
+            });
     }
 
 }  // namespace kestrel::module::skill

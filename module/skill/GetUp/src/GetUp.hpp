@@ -16,15 +16,17 @@ namespace kestrel::module::skill {
     [[nodiscard]] filter::Lying lying_from(const Eigen::Vector3d& specific_force_t, const Eigen::Matrix3d& Rwt);
 
     /// GetUp: a Director skill that classifies how the robot lies and plays the matching script: front ->
-    /// StandUpFront, back -> StandUpBack, a side -> RollSideToBack and then classify again (at most 3 rolls, then the
-    /// task is Done without STANDING), upright -> Stand, upside down -> Relax (someone holds it). The direction of
-    /// gravity comes from the low-passed accelerometer (lying_from), not from the attitude estimate in Sensors::Htw,
-    /// which is unreliable lying on the front or back (torso pitch near +-90 deg). Emits Stability FALLEN when it
-    /// starts and STANDING when the get-up script has played, then Done.
+    /// StandUpFront, back -> StandUpBack, a side -> RollSideToBack and then classify again (at most 3 rolls), upright
+    /// -> Stand, upside down -> Relax (someone holds it). The direction of gravity comes from the low-passed
+    /// accelerometer (lying_from), not from the attitude estimate in Sensors::Htw, which is unreliable lying on the
+    /// front or back (torso pitch near +-90 deg). A script that has played proves nothing: the task is Done only
+    /// when the sensor filter measures STANDING (Sensors::stability). If it does not within 2 s of the script's end,
+    /// the attempt failed and GetUp tries again from how the robot lies then; after 3 attempts it holds the last
+    /// pose and waits, never Done while the robot is down.
     ///
-    /// Consumes: message::motion::GetUp (Provide), Needs message::motion::PlayScript;
-    ///           message::input::Sensors (accelerometer, Htw)
-    /// Emits:    message::motion::PlayScript (task), message::behaviour::Stability, Done
+    /// Consumes: message::motion::GetUp (Provide, re-run at 20 Hz), Needs message::motion::PlayScript;
+    ///           message::input::Sensors (accelerometer, Htw, the measured stability)
+    /// Emits:    message::motion::PlayScript (task), Continue while settling, Done once STANDING is measured
     /// Config:   none (script names are the robot/nugus/scripts files)
     class GetUp : public director::BehaviourReactor {
     public:

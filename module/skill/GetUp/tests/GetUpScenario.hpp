@@ -6,6 +6,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <random>
 #include <sstream>
@@ -21,6 +22,7 @@
 #include "kestrel/director/Director.hpp"
 #include "kestrel/framework/Configuration.hpp"
 #include "kestrel/message/behaviour.hpp"
+#include "kestrel/message/input.hpp"
 #include "kestrel/message/motion.hpp"
 #include "kestrel/message/platform.hpp"
 #include "kestrel/nugus/ServoTable.hpp"
@@ -77,6 +79,11 @@ namespace kestrel::module::skill::test {
     public:
         Faller(Environment env, std::vector<std::string>& stability, std::vector<std::string>& events)
             : BehaviourReactor(std::move(env)) {
+            on<Trigger<message::input::Sensors>>().then([this](const message::input::Sensors& s) {
+                measured = s.stability;
+                Rwt      = s.Htw.inverse().linear();
+                feet     = {s.feet[0].down, s.feet[1].down};
+            });
             on<Trigger<message::platform::RawSensors>>().then([this](const message::platform::RawSensors& s) {
                 if (!asked_ && s.timestamp >= Clock::time_point(START)) {
                     asked_ = true;
@@ -92,6 +99,13 @@ namespace kestrel::module::skill::test {
                 if (m.text.rfind("playing ", 0) == 0) {
                     events.push_back("play " + m.text.substr(8, m.text.find(' ', 8) - 8) + " at " + seconds());
                 }
+                // GetUp's verdicts: Done once standing is measured, or out of attempts
+                if (m.text.rfind("standing, measured", 0) == 0) {
+                    events.push_back("done at " + seconds());
+                }
+                if (m.text.rfind("not standing after", 0) == 0) {
+                    events.push_back("gave up at " + seconds());
+                }
             });
         }
         static constexpr auto START = 500ms;  ///< when the task is given (the robot lies still until then)
@@ -103,6 +117,12 @@ namespace kestrel::module::skill::test {
             return s.str();
         }
         bool asked_ = false;
+
+    public:
+        /// the robot's own view, for the trace: the measured stance, the attitude estimate, the feet
+        message::behaviour::Stability measured;
+        Eigen::Matrix3d Rwt = Eigen::Matrix3d::Identity();
+        std::array<bool, 2> feet{};
     };
 
     /// the config folders of the modules the scenario installs, read in place through the search path
@@ -123,9 +143,15 @@ namespace kestrel::module::skill::test {
         std::vector<std::string> trace;      ///< every 0.25 s: torso height and the world z of its x, y, z axes
     };
 
-    /// Lays the NUgus down (seeded heading, tilt and joint pose), runs GetUp with the scripts in `scripts` (the
-    /// shipped ones by default) and measures the ground truth.
-    inline Outcome get_up(Lying lying, std::uint64_t seed, const std::filesystem::path& scripts = default_scripts()) {
+    /// Lays the NUgus down (seeded heading, tilt and joint pose; the seed also draws the robot's sensor noise and
+    /// variations), runs GetUp with the scripts in `scripts` (the shipped ones by default) and measures the ground
+    /// truth. `servo_strength` scales every servo's torque limit (below 1: a robot too weak to get up); `extra` s
+    /// are simulated after the deadline before the final measurement.
+    inline Outcome get_up(Lying lying,
+                          std::uint64_t seed,
+                          const std::filesystem::path& scripts = default_scripts(),
+                          double servo_strength                = 1.0,
+                          double extra                         = 0.0) {
         std::mt19937_64 rng(seed);
         std::uniform_real_distribution<double> u(-1.0, 1.0);
 
@@ -161,9 +187,13 @@ namespace kestrel::module::skill::test {
 
         sim::WorldDescription w;
         w.robot = nugus::sim_robot();
+        for (auto& servo : w.robot.servos) {
+            servo.parameters.force_limit *= servo_strength;
+        }
         w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(-1.0, -2.2, 0.0), q});
         w.ball_position = Eigen::Vector3d(0.0, 2.5, w.ball.radius);
         w.seed          = seed;
+        }
         sim::World world(w);
         world.place_robot(0, Hft, q);
 
@@ -179,7 +209,7 @@ namespace kestrel::module::skill::test {
         plant.install<actuation::Servos>();
         plant.install<actuation::Script>(scripts);
         plant.install<GetUp>();
-        plant.install<Faller>(out.stability, out.events);
+        auto& faller = plant.install<Faller>(out.stability, out.events);
         plant.start();
         // until the task arrives nobody commands the servos: hold the lying pose
         world.set_servo_positions(0, q);
@@ -189,7 +219,7 @@ namespace kestrel::module::skill::test {
         for (const std::string& s : scripts_for(lying)) {
             out.deadline += script_length(s, scripts);
         }
-        out.deadline += 1.0;
+        out.deadline += 1.0 + extra;
         lockstep.run_for(std::chrono::duration<double>(Faller::START).count());
         for (double t = 0.0; t < out.deadline - 1e-9;) {
             const double dt = std::min(0.25, out.deadline - t);
@@ -217,6 +247,8 @@ namespace kestrel::module::skill::test {
                                   nugus::ServoID::R_ANKLE_PITCH}) {
                 line << " " << std::round(joints[nugus::index(id)] * 100.0) / 100.0;
             }
+            line << "; measured " << message::behaviour::to_string(faller.measured) << " est up z " << faller.Rwt(2, 2)
+                 << " feet " << faller.feet[0] << faller.feet[1];
             line << "; on the floor:";
             // what carries the robot: the geoms touching the floor with their load
             for (const sim::Contact& c : world.contacts()) {

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // GetUp through the Director on the simulated NUgus (Simulator, SensorFilter, Servos, Script, GetUp in one stepped
-// plant), laid on its front, back or a side with a seeded heading, tilt and joint pose: GetUp reports FALLEN,
-// plays StandUpFront from the front and StandUpBack from the back (a side rolls over first), reports STANDING once
-// the last script has played (not before) and is Done; the robot must stand within the scripts' length + 1 s.
+// plant), laid on its front, back or a side with a seeded heading, tilt and joint pose and the seed's sensor noise:
+// the sensor filter measures FALLEN, GetUp plays StandUpFront from the front and StandUpBack from the back (a side
+// rolls over first), STANDING is measured only after the last script has played and GetUp is Done only then; the
+// robot must stand within the scripts' length + 1 s. A robot too weak to get up never reports STANDING.
 #include <algorithm>
 #include <iostream>
 #include <string>
@@ -48,7 +49,7 @@ namespace kestrel::module::skill {
             const std::string what  = test::describe(GetParam(), 1, out);
             std::cout << what << "\n";
 
-            // the scripts played, in order, and GetUp's FALLEN before and STANDING after them
+            // the scripts played, in order, the measured FALLEN before and STANDING after them
             std::vector<std::string> played;
             double last_script_start = -1.0;
             for (const auto& e : out.events) {
@@ -74,6 +75,33 @@ namespace kestrel::module::skill {
             });
             ASSERT_NE(standing, out.events.rend()) << what;
             EXPECT_GE(time_of(*standing) - last_script_start, test::script_length(played.back()) - 0.011) << what;
+            // and GetUp was Done only once the sensors said so
+            const auto done = std::find_if(
+                out.events.begin(), out.events.end(), [](const std::string& e) { return e.rfind("done at", 0) == 0; });
+            ASSERT_NE(done, out.events.end()) << what;
+            EXPECT_GE(time_of(*done), time_of(*standing) - 1e-9) << what;
+        }
+
+        TEST(GetUp, AFailedGetUpIsNeverReportedAsStanding) {
+            // servos at a fifth of their torque: the robot cannot lift itself, whatever the scripts say
+            const test::Outcome out = test::get_up(Lying::BACK, 5, test::default_scripts(), 0.2, 14.0);
+            const std::string what  = test::describe(Lying::BACK, 5, out);
+            std::cout << what << "\n";
+            ASSERT_FALSE(out.stood) << what;
+            // the scripts played and ended, yet the sensors never measured STANDING and GetUp never said Done
+            int played = 0;
+            for (const auto& e : out.events) {
+                played += e.rfind("play StandUpBack", 0) == 0 ? 1 : 0;
+                EXPECT_NE(e.rfind("done at", 0), 0U) << what;
+            }
+            EXPECT_EQ(played, 3) << "three attempts, then it waits to be stood up; " << what;
+            EXPECT_TRUE(std::find(out.stability.begin(), out.stability.end(), "STANDING") == out.stability.end())
+                << what;
+            ASSERT_FALSE(out.stability.empty());
+            EXPECT_EQ(out.stability.back(), "FALLEN") << what;
+            EXPECT_TRUE(std::any_of(out.events.begin(), out.events.end(), [](const std::string& e) {
+                return e.rfind("gave up at", 0) == 0;
+            })) << what;
         }
 
         INSTANTIATE_TEST_SUITE_P(Lyings,

@@ -9,6 +9,7 @@
 #include "kestrel/framework/Configuration.hpp"
 #include "kestrel/kinematics/UrdfParser.hpp"
 #include "kestrel/message/behaviour.hpp"
+#include "kestrel/message/input.hpp"
 #include "kestrel/message/motion.hpp"
 #include "kestrel/nugus/RobotFiles.hpp"
 #include "kestrel/nugus/ServoTable.hpp"
@@ -52,6 +53,7 @@ namespace kestrel::module::skill {
         WalkFileConfig config;
         walk::WalkState last_state = walk::WalkState::UNKNOWN;
         int last_stability         = -1;
+        Stability measured;  ///< the sensor filter's measured stance, latest reading
     };
 
     Walk::Walk(Environment environment) : BehaviourReactor(std::move(environment)), state_(std::make_shared<State>()) {
@@ -92,12 +94,19 @@ namespace kestrel::module::skill {
                 emit(std::move(ws));
             }
         };
+        // DYNAMIC is the walk's own news (it starts moving now); STANDING it says only once the engine has stopped
+        // and the sensors measure it
         auto report = [this, state](Stability::Value value) {
+            if (value == Stability::STANDING && state->measured != Stability::STANDING) {
+                return;
+            }
             if (state->last_stability != value) {
                 state->last_stability = value;
                 emit(std::make_unique<Stability>(value));
             }
         };
+        on<Trigger<message::input::Sensors>>().then(
+            "stance", [state](const message::input::Sensors& s) { state->measured = s.stability; });
 
         // the servo group's Done (every tick: its goals are immediate) changes nothing for a walk
         // preferred: walk with the task's velocity (DYNAMIC while the engine moves)

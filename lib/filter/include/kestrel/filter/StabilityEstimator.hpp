@@ -13,9 +13,10 @@ namespace kestrel::filter {
     enum class Stance : std::uint8_t { FALLEN = 1, FALLING = 2, DYNAMIC = 3, STATIC = 4, STANDING = 5 };
 
     struct StabilityConfig {
-        double upright_angle = 0.25;  ///< rad, the torso tilts less than this from vertical to count as upright
-        double still_rate    = 0.2;   ///< rad/s, the gyro's magnitude stays under this for the body to be still
-        double hold_time     = 0.3;   ///< s, STATIC held this long (upright, both feet down, still) is STANDING
+        double upright_angle =
+            0.45;  ///< rad, the torso tilts less than this from vertical (a NUgus stands pitched 0.2-0.35)
+        double still_rate = 0.2;  ///< rad/s, the gyro's magnitude stays under this for the body to be still
+        double hold_time  = 0.3;  ///< s, STATIC held this long (upright, both feet down, still) is STANDING
     };
 
     /// The measured stance from the fall detector, the attitude, the feet and the gyro: FALLEN and FALLING as the
