@@ -42,7 +42,9 @@ usage: ./b <command> [args]
   run <role> [-- args]      build and run a role (an executable in roles/), e.g. ./b run demo
   bench [area] [-- args]    build and run benchmarks (bench_<area>), all areas without a name
   format [--check]          clang-format every C++ file (or only check)
-  lint                      clang-tidy over the project's sources
+  lint [--preset P|--build-dir D] [-- files]
+                            clang-tidy over the project's sources (or the files named) with D's (build/P's)
+                            compile_commands.json; fails on any finding
   module new <layer>/<Name> generate a module folder with a failing test that asks to be written
 EOF
 }
@@ -201,9 +203,42 @@ cmd_format() {
 }
 
 cmd_lint() {
-    configure
+    local dir="" files=()
+    while [ $# -gt 0 ]; do
+        case "$1" in
+            --build-dir) dir="$2"; shift 2 ;;
+            --build-dir=*) dir="${1#*=}"; shift ;;
+            --preset) PRESET="$2"; shift 2 ;;
+            --preset=*) PRESET="${1#*=}"; shift ;;
+            --) shift; files=("$@"); break ;;
+            *) die "lint: unknown option '$1'" ;;
+        esac
+    done
     command -v clang-tidy >/dev/null || die "lint: clang-tidy is missing; run ./b setup"
-    git ls-files -- '*.cpp' | grep -v '/tests/\|/bench/' | xargs -r -P "$JOBS" -n 8 clang-tidy -p "build/$PRESET" --quiet --extra-arg=-Wno-unknown-warning-option
+    # a preset's build folder is configured on demand; any other folder must already be configured
+    if [ -z "$dir" ]; then
+        dir="build/$PRESET"
+        configure
+    fi
+    [ -f "$dir/compile_commands.json" ] || die "lint: $dir/compile_commands.json is missing; configure $dir first"
+    if [ ${#files[@]} -eq 0 ]; then
+        # tracked sources still in the working tree (a deletion not yet committed is not linted)
+        mapfile -t files < <(git ls-files -- '*.cpp' | grep -v '/tests/\|/bench/' | while read -r f; do
+            if [ -f "$f" ]; then echo "$f"; fi
+        done)
+    fi
+    # .clang-tidy makes every finding an error, so clang-tidy (and xargs) fail on any; the count is the summary
+    local log="$dir/lint.log" start=$SECONDS rc
+    set +e
+    printf '%s\n' "${files[@]}" |
+        xargs -r -P "$JOBS" -n 4 clang-tidy -p "$dir" --quiet --extra-arg=-Wno-unknown-warning-option 2>&1 |
+        grep -v '^[0-9]* warnings\? \(and [0-9]* errors\? \)\?generated\.$' | tee "$log"
+    rc=${PIPESTATUS[1]}
+    set -e
+    local findings
+    findings="$(grep -c ': \(warning\|error\): ' "$log" || true)"
+    echo "b lint: ${#files[@]} files, $findings findings, $((SECONDS - start)) s, $JOBS at a time ($dir)"
+    [ "$rc" -eq 0 ] && [ "$findings" -eq 0 ]
 }
 
 cmd_module() {

@@ -41,9 +41,9 @@ namespace kestrel::config {
         if (!node.IsMap()) {
             throw Error(source, "", "expected a mapping of keys at the top level");
         }
-        doc.root_         = node;
-        doc.first_source_ = source;
+        doc.root_ = node;
         doc.record(node, "", source);
+        doc.first_source_ = std::move(source);
         return doc;
     }
 
@@ -75,9 +75,8 @@ namespace kestrel::config {
     void Document::merge(const Document& over) {
         // each key of `over` takes the source recorded for it there
         for (const auto& kv : over.root_) {
-            const std::string key  = kv.first.as<std::string>();
-            const std::string path = key;
-            root_[key]             = merge_nodes(root_[key], kv.second, path, over.origin(path), *this);
+            const std::string key = kv.first.as<std::string>();
+            root_[key]            = merge_nodes(root_[key], kv.second, key, over.origin(key), *this);
         }
         for (const auto& [path, source] : over.origins_) {
             if (!path.empty() && !origins_.contains(path)) {
@@ -138,8 +137,8 @@ namespace kestrel::config {
         return first_source_;
     }
 
-    Reader::Reader(const Document& document, YAML::Node node, std::string path)
-        : document_(&document), node_(std::move(node)), path_(std::move(path)) {
+    Reader::Reader(const Document& document, const YAML::Node& node, std::string path)
+        : document_(&document), node_(node), path_(std::move(path)) {
         if (node_ && !node_.IsNull() && !node_.IsMap()) {
             fail_at(path_, "expected a mapping of keys, got " + describe(node_));
         }
@@ -195,6 +194,7 @@ namespace kestrel::config {
                 for (const std::string& k : taken_) {
                     known += (known.empty() ? "" : ", ") + k;
                 }
+                // NOLINTNEXTLINE(performance-inefficient-string-concatenation): the error path, run once
                 fail_at(child_path(key), "unknown key '" + key + "' (known keys: " + known + ")");
             }
         }

@@ -21,8 +21,8 @@ namespace kestrel::math {
         std::array<Knot, MAX_WAYPOINTS> knots{};
         const std::span<const Knot> used(knots.data(), waypoints.size());
         for (std::size_t axis = 0; axis < 6; ++axis) {
-            const bool linear   = axis < 3;
-            const std::size_t k = axis % 3;
+            const bool linear = axis < 3;
+            const auto k      = static_cast<Eigen::Index>(axis % 3);
             for (std::size_t i = 0; i < waypoints.size(); ++i) {
                 const PoseWaypoint& w = waypoints[i];
                 knots[i]              = linear ? Knot{w.time, w.position[k], w.velocity[k], w.acceleration[k]}

@@ -95,7 +95,7 @@ namespace kestrel::script {
     std::filesystem::path find_script(std::string_view name, std::span<const std::filesystem::path> directories) {
         std::string tried;
         for (const std::filesystem::path& dir : directories) {
-            const std::filesystem::path file = dir / (std::string(name) + ".yaml");
+            std::filesystem::path file = dir / (std::string(name) + ".yaml");
             if (std::filesystem::exists(file)) {
                 return file;
             }

@@ -274,7 +274,7 @@ namespace kestrel::sim {
                             inside += distance_to(p) <= half_line ? 1 : 0;
                         }
                     }
-                    cov = std::max(cov, inside / 16.0F);
+                    cov = std::max(cov, static_cast<float>(inside) / 16.0F);
                 }
             }
         };

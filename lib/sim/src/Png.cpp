@@ -69,7 +69,7 @@ namespace kestrel::sim {
               channels == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB,
               8,
               pixels.data(),
-              static_cast<std::size_t>(width * channels));
+              static_cast<std::size_t>(width) * channels);
     }
 
     void write_png16(const std::filesystem::path& file, int width, int height, std::span<const std::uint16_t> pixels) {

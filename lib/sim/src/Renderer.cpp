@@ -24,12 +24,12 @@ namespace kestrel::sim {
                 origin_                    = -half;
                 cols_                      = static_cast<int>(std::ceil(2.0 * half.x() / CELL));
                 rows_                      = static_cast<int>(std::ceil(2.0 * half.y() / CELL));
-                cells_.resize(static_cast<std::size_t>(cols_ * rows_));
+                cells_.resize(static_cast<std::size_t>(cols_) * rows_);
                 const double reach = CELL * std::sqrt(0.5) + model.description().line_width / 2.0;
                 for (int r = 0; r < rows_; ++r) {
                     for (int c = 0; c < cols_; ++c) {
                         const Eigen::Vector2d centre = origin_ + CELL * Eigen::Vector2d(c + 0.5, r + 0.5);
-                        auto& cell                   = cells_[static_cast<std::size_t>(r * cols_ + c)];
+                        auto& cell                   = cells_[static_cast<std::size_t>(r) * cols_ + c];
                         for (std::size_t s = 0; s < model.segments().size(); ++s) {
                             if (field::distance(model.segments()[s], centre) <= reach) {
                                 cell.segments.push_back(s);
@@ -52,7 +52,7 @@ namespace kestrel::sim {
                     return false;
                 }
                 const double half_width = model_.description().line_width / 2.0;
-                const auto& cell        = cells_[static_cast<std::size_t>(r * cols_ + c)];
+                const auto& cell        = cells_[static_cast<std::size_t>(r) * cols_ + c];
                 for (const auto s : cell.segments) {
                     if (field::distance(model_.segments()[s], p) <= half_width) {
                         return true;
@@ -100,7 +100,7 @@ namespace kestrel::sim {
             if (gl == nullptr) {
                 throw Error("OSMesa: cannot create an OpenGL context (is libosmesa6 installed?)");
             }
-            gl_buffer.resize(64 * 64 * 4);
+            gl_buffer.resize(std::size_t{64} * 64 * 4);
             make_current();
             mjv_defaultScene(&scene);
             mjv_defaultOption(&option);
@@ -121,11 +121,11 @@ namespace kestrel::sim {
             // the head camera's pixel rays, from the same lens model vision uses
             if (w.robot_count() > 0) {
                 const auto& lens = w.description().robot.lens;
-                rays.resize(static_cast<std::size_t>(lens.width * lens.height));
+                rays.resize(static_cast<std::size_t>(lens.width) * lens.height);
                 for (int j = 0; j < lens.height; ++j) {
                     for (int i = 0; i < lens.width; ++i) {
                         const auto u = visualmesh::unproject(lens, {i + 0.5, j + 0.5});
-                        rays[static_cast<std::size_t>(j * lens.width + i)] =
+                        rays[static_cast<std::size_t>(j) * lens.width + i] =
                             Eigen::Vector3d(u[0], u[1], u[2]).normalized().cast<float>();
                     }
                 }
@@ -160,8 +160,8 @@ namespace kestrel::sim {
             scene.flags[mjRND_SKYBOX]  = segment ? 0 : 1;
             const mjrRect viewport{0, 0, width, height};
             mjr_render(viewport, &scene, &context);
-            rgb_scratch.resize(static_cast<std::size_t>(width * height * 3));
-            depth_scratch.resize(static_cast<std::size_t>(width * height));
+            rgb_scratch.resize(static_cast<std::size_t>(width) * height * 3);
+            depth_scratch.resize(static_cast<std::size_t>(width) * height);
             mjr_readPixels(want_rgb ? rgb_scratch.data() : nullptr,
                            want_depth ? depth_scratch.data() : nullptr,
                            viewport,
@@ -172,8 +172,8 @@ namespace kestrel::sim {
                              int width,
                              int height,
                              std::vector<std::uint8_t>& to) {
-            to.resize(static_cast<std::size_t>(width * height * 3));
-            const auto row = static_cast<std::size_t>(width * 3);
+            to.resize(static_cast<std::size_t>(width) * height * 3);
+            const auto row = static_cast<std::size_t>(width) * 3;
             for (int j = 0; j < height; ++j) {
                 std::memcpy(to.data() + static_cast<std::size_t>(j) * row,
                             from.data() + static_cast<std::size_t>(height - 1 - j) * row,
@@ -216,16 +216,16 @@ namespace kestrel::sim {
         const Eigen::Matrix3f Rfc  = frame.Hfc.linear().cast<float>();
         const Eigen::Vector3d rCFf = frame.Hfc.translation();
         if (channels.labels) {
-            frame.labels.assign(static_cast<std::size_t>(w * h), static_cast<std::uint8_t>(Label::ENVIRONMENT));
+            frame.labels.assign(static_cast<std::size_t>(w) * h, static_cast<std::uint8_t>(Label::ENVIRONMENT));
         }
         if (channels.depth) {
-            frame.depth.assign(static_cast<std::size_t>(w * h), std::numeric_limits<float>::infinity());
+            frame.depth.assign(static_cast<std::size_t>(w) * h, std::numeric_limits<float>::infinity());
         }
         for (int j = 0; j < h; ++j) {
             const int gl_row = h - 1 - j;
             for (int i = 0; i < w; ++i) {
-                const auto src         = static_cast<std::size_t>(gl_row * w + i);
-                const auto dst         = static_cast<std::size_t>(j * w + i);
+                const auto src         = static_cast<std::size_t>(gl_row) * w + i;
+                const auto dst         = static_cast<std::size_t>(j) * w + i;
                 const unsigned char* c = &r.rgb_scratch[3 * src];
                 const int segid        = c[0] + 256 * c[1] + 65536 * c[2] - 1;
                 if (segid < 0 || segid >= r.scene.ngeom) {

@@ -55,6 +55,7 @@ namespace kestrel::visualmesh::tool {
         for (const auto& entry : root) {
             const auto key = entry.first.as<std::string>();
             if (known.count(key) == 0) {
+                // NOLINTNEXTLINE(performance-inefficient-string-concatenation): the error path, run once
                 throw std::runtime_error(name + ": " + key +
                                          ": unknown key (expected projection, width, height, focal_length or "
                                          "horizontal_fov, centre, k, fov)");

@@ -172,7 +172,7 @@ namespace kestrel::director {
                          std::unique_ptr<T> data,
                          int priority     = 0,
                          bool optional    = false,
-                         std::string name = {}) {
+                         std::string name = {}) {  // NOLINT(performance-unnecessary-value-param): a sink, moved below
             auto& service = detail::service(plant);
             if constexpr (std::is_same_v<T, Done>) {
                 service.emit_done();

@@ -103,7 +103,7 @@ namespace kestrel::config {
     class Reader {
     public:
         /// A reader over `node` (a mapping or null) at `path` of `document`.
-        Reader(const Document& document, YAML::Node node, std::string path);
+        Reader(const Document& document, const YAML::Node& node, std::string path);
 
         /// Reads `key` into `value` if present.
         template <typename T>
