@@ -93,8 +93,9 @@ namespace kestrel::sim {
 
         Eigen::Isometry3d body_pose(const mjData* d, int body) {
             Eigen::Isometry3d H = Eigen::Isometry3d::Identity();
-            H.translation()     = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body);
-            H.linear()          = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * body);
+            H.translation()     = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * static_cast<std::ptrdiff_t>(body));
+            H.linear()          = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+                d->xmat + 9 * static_cast<std::ptrdiff_t>(body));
             return H;
         }
 
@@ -215,14 +216,14 @@ namespace kestrel::sim {
             const double friction = factor(n.friction_variation);
             for (int g = 0; g < model_->ngeom; ++g) {
                 if (model_->body_rootid[model_->geom_bodyid[g]] == r.root_body) {
-                    model_->geom_friction[3 * g] *= friction;
+                    model_->geom_friction[3 * static_cast<std::ptrdiff_t>(g)] *= friction;
                 }
             }
             // each servo's strength: gains in apply_servo, the torque limit here
             for (const int a : r.actuator) {
                 const double f = factor(n.servo_variation);
                 v.servo_strength.push_back(f);
-                model_->actuator_forcerange[2 * a] *= f;
+                model_->actuator_forcerange[2 * static_cast<std::ptrdiff_t>(a)] *= f;
                 model_->actuator_forcerange[2 * a + 1] *= f;
             }
             v.encoder.assign(r.qpos.size(), std::numeric_limits<double>::quiet_NaN());
@@ -319,10 +320,10 @@ namespace kestrel::sim {
             noise_->robots[static_cast<std::size_t>(robot)].servo_strength[static_cast<std::size_t>(servo)];
         // gain scales the PD; torque off zeroes it so only passive damping and friction act
         const double gain = target.torque_enabled ? std::clamp(target.gain, 0.0, 1.0) * strength : 0.0;
-        model_->actuator_gainprm[a * mjNGAIN]     = gain * p.kp;
-        model_->actuator_biasprm[a * mjNBIAS + 1] = -gain * p.kp;
-        model_->actuator_biasprm[a * mjNBIAS + 2] = -gain * p.kd;
-        data_->ctrl[a]                            = target.position;
+        model_->actuator_gainprm[static_cast<std::ptrdiff_t>(a) * mjNGAIN] = gain * p.kp;
+        model_->actuator_biasprm[a * mjNBIAS + 1]                          = -gain * p.kp;
+        model_->actuator_biasprm[a * mjNBIAS + 2]                          = -gain * p.kd;
+        data_->ctrl[a]                                                     = target.position;
     }
 
     void World::set_servo_positions(int robot, std::span<const double> positions) {
@@ -400,9 +401,9 @@ namespace kestrel::sim {
         sync();
         const int cam       = camera_id(robot);
         Eigen::Isometry3d H = Eigen::Isometry3d::Identity();
-        H.translation()     = Eigen::Map<const Eigen::Vector3d>(data_->cam_xpos + 3 * cam);
-        const Eigen::Matrix3d Rfm =
-            Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data_->cam_xmat + 9 * cam);
+        H.translation()     = Eigen::Map<const Eigen::Vector3d>(data_->cam_xpos + 3 * static_cast<std::ptrdiff_t>(cam));
+        const Eigen::Matrix3d Rfm = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+            data_->cam_xmat + 9 * static_cast<std::ptrdiff_t>(cam));
         H.linear() = Rfm * detail::mujoco_camera_in_c().transpose();
         return H;
     }

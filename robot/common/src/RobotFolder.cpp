@@ -17,7 +17,7 @@ namespace kestrel::robot {
                 return {};
             }
             for (std::filesystem::path dir = exe.parent_path(); !dir.empty(); dir = dir.parent_path()) {
-                const std::filesystem::path candidate = dir / "share" / "kestrel" / "robot";
+                std::filesystem::path candidate = dir / "share" / "kestrel" / "robot";
                 if (std::filesystem::is_directory(candidate, ec)) {
                     return candidate;
                 }
@@ -54,7 +54,7 @@ namespace kestrel::robot {
                 tried += "not set";
                 continue;
             }
-            const std::filesystem::path folder = place.folder / name;
+            std::filesystem::path folder = place.folder / name;
             std::error_code ec;
             if (std::filesystem::is_regular_file(folder / "robot.yaml", ec)) {
                 return folder;
