@@ -193,7 +193,6 @@ namespace kestrel::module::skill::test {
         w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(-1.0, -2.2, 0.0), q});
         w.ball_position = Eigen::Vector3d(0.0, 2.5, w.ball.radius);
         w.seed          = seed;
-        }
         sim::World world(w);
         world.place_robot(0, Hft, q);
 
