@@ -26,7 +26,7 @@ namespace kestrel::filter {
         constexpr double RAD_TO_DEG = 180.0 / std::numbers::pi;
 
         TEST(SensorFusionScenario, TracksGroundTruthWhileWalking) {
-            walk::test::SimWalker robot;
+            walk::test::SimWalker robot(27);  // the seed's robot and its realistic sensor noise
             const kinematics::RobotModel model = kinematics::parse_urdf_file(nugus::robot_files().urdf);
             const auto joints                  = walk::test::nugus_joints();
             const kinematics::ServoMap map(model, joints);

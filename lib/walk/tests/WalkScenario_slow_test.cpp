@@ -13,13 +13,14 @@ namespace kestrel::walk {
         struct Case {
             const char* name;
             Eigen::Vector3d command;
+            std::uint64_t seed;
         };
 
         class WalkSpeeds : public ::testing::TestWithParam<Case> {};
 
         TEST_P(WalkSpeeds, HundredSteps) {
             const Case& c = GetParam();
-            test::SimWalker robot;
+            test::SimWalker robot(c.seed);  // each case its own robot and sensor noise
             const test::WalkOutcome out = test::walk_steps(robot, c.command, 100);
             std::cout << c.name << ": moved " << out.moved.transpose() << " m, turned " << out.turned << " rad in "
                       << out.seconds << " s\n";
@@ -41,14 +42,14 @@ namespace kestrel::walk {
 
         INSTANTIATE_TEST_SUITE_P(Issue,
                                  WalkSpeeds,
-                                 ::testing::Values(Case{"forward_0.1", {0.1, 0.0, 0.0}},
-                                                   Case{"forward_0.2", {0.2, 0.0, 0.0}},
-                                                   Case{"forward_0.3", {0.3, 0.0, 0.0}},
-                                                   Case{"backward_0.2", {-0.2, 0.0, 0.0}},
-                                                   Case{"left_0.1", {0.0, 0.1, 0.0}},
-                                                   Case{"right_0.1", {0.0, -0.1, 0.0}},
-                                                   Case{"turn_left_0.5", {0.0, 0.0, 0.5}},
-                                                   Case{"turn_right_0.5", {0.0, 0.0, -0.5}}),
+                                 ::testing::Values(Case{"forward_0.1", {0.1, 0.0, 0.0}, 201},
+                                                   Case{"forward_0.2", {0.2, 0.0, 0.0}, 202},
+                                                   Case{"forward_0.3", {0.3, 0.0, 0.0}, 203},
+                                                   Case{"backward_0.2", {-0.2, 0.0, 0.0}, 204},
+                                                   Case{"left_0.1", {0.0, 0.1, 0.0}, 205},
+                                                   Case{"right_0.1", {0.0, -0.1, 0.0}, 206},
+                                                   Case{"turn_left_0.5", {0.0, 0.0, 0.5}, 207},
+                                                   Case{"turn_right_0.5", {0.0, 0.0, -0.5}, 208}),
                                  [](const ::testing::TestParamInfo<Case>& param) {
                                      std::string n = param.param.name;
                                      for (char& ch : n) {

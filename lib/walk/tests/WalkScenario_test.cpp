@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Walking on the simulated NUgus, the fast subset of the scenario tests (the full set is WalkScenario_slow_test):
-// 100 steps forward at 0.2 m/s, turning on the spot, and start/stop alternations.
+// 100 steps forward at 0.2 m/s, turning on the spot, start/stop alternations, and two seeds (two robots with their
+// own masses, friction, servo strength and sensor noise) walking apart.
 #include <iostream>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -11,7 +13,7 @@ namespace kestrel::walk {
     namespace {
 
         TEST(WalkScenario, HundredStepsForward) {
-            test::SimWalker robot;
+            test::SimWalker robot(21);
             const Eigen::Vector3d v(0.2, 0.0, 0.0);
             const test::WalkOutcome out = test::walk_steps(robot, v, 100);
             std::cout << "0.2 m/s: walked " << out.moved.transpose() << " m in " << out.seconds << " s, turned "
@@ -22,7 +24,7 @@ namespace kestrel::walk {
         }
 
         TEST(WalkScenario, TurnsOnTheSpot) {
-            test::SimWalker robot;
+            test::SimWalker robot(22);
             const test::WalkOutcome out = test::walk_steps(robot, {0.0, 0.0, 0.5}, 100);
             std::cout << "0.5 rad/s: turned " << out.turned << " rad in " << out.seconds << " s, moved "
                       << out.moved.transpose() << " m\n";
@@ -31,8 +33,22 @@ namespace kestrel::walk {
             EXPECT_LT(out.moved.norm(), 0.5);  // stays roughly on the spot
         }
 
+        TEST(WalkScenario, SeedsAreDifferentRobotsThatAllWalk) {
+            // each seed draws the robot's masses, friction, servo strength and its sensor noise: the same command
+            // takes two seeds to different places, and both forward
+            std::vector<Eigen::Vector2d> ends;
+            for (const std::uint64_t seed : {24U, 25U}) {
+                test::SimWalker robot(seed);
+                const test::WalkOutcome out = test::walk_steps(robot, {0.2, 0.0, 0.0}, 20);
+                ASSERT_FALSE(out.fell) << "seed " << seed;
+                EXPECT_GT(out.moved.x(), 0.5 * 0.2 * out.seconds) << "seed " << seed;
+                ends.push_back(out.moved.head<2>());
+            }
+            EXPECT_GT((ends[0] - ends[1]).norm(), 1e-4);
+        }
+
         TEST(WalkScenario, StartStopAlternations) {
-            test::SimWalker robot;
+            test::SimWalker robot(23);
             ASSERT_TRUE(robot.run(1.0, Eigen::Vector3d::Zero()));
             for (int k = 0; k < 20; ++k) {
                 ASSERT_TRUE(robot.run(2.0, {0.2, 0.0, 0.0})) << "fell walking, alternation " << k;
@@ -47,9 +63,10 @@ namespace kestrel::walk {
                 }
                 EXPECT_GT(left, 10.0) << "left foot not down after stop " << k;
                 EXPECT_GT(right, 10.0) << "right foot not down after stop " << k;
-                // still: no more than the residual sway of PD servos (walking is 0.2 m/s and about 1 rad/s)
+                // still: no more than the residual sway of PD servos (walking is 0.2 m/s and about 1 rad/s); the
+                // gyro reading, bias and noise included, under the sensor filter's still_rate (0.2 rad/s)
                 EXPECT_LT(robot.world().vTf(0).norm(), 0.05) << k;
-                EXPECT_LT(s.gyroscope.norm(), 0.15) << k;
+                EXPECT_LT(s.gyroscope.norm(), 0.2) << k;
             }
         }
 

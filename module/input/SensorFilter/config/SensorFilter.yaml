@@ -7,8 +7,8 @@ mahony:
   initial_rpy: [0.0, 0.178, 0.0]  # rad, replaced on the first reading by the attitude from gravity
   initial_bias: [0.0, 0.0, 0.0]   # rad/s
 yaw:
-  alpha: 0.01                # weight of the kinematic yaw per update
-  beta: 0.005                # gyro-bias learning rate per update
+  alpha: 0.002               # weight of the kinematic yaw per update (lib/filter YawFilter.hpp: why not 0.01)
+  beta: 0.001                # gyro-bias learning rate per update
   max_bias: 0.1              # rad/s
 foot_down:
   load_down: 12.0            # N, a foot's summed touch load above this sets it down

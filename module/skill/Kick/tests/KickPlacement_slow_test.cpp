@@ -11,13 +11,14 @@ namespace kestrel::module::skill {
     namespace {
 
         TEST(KickPlacementGrid, EveryPlacementWithinThreeCentimetres) {
-            int good = 0;
-            int all  = 0;
+            int good           = 0;
+            int all            = 0;
+            std::uint64_t seed = 300;  // a robot and its sensor noise per placement
             for (const bool left : {false, true}) {
                 for (const double forward : {-0.03, 0.0, 0.03}) {
                     for (const double side : {-0.03, 0.0, 0.03}) {
                         const test::Placement p{left, 0.22 + forward, side};
-                        const test::KickOutcome out = test::kick_from(p);
+                        const test::KickOutcome out = test::kick_from(p, ++seed);
                         const bool ok               = out.kicked && !out.fell && out.moved.x() >= 2.0;
                         good += ok ? 1 : 0;
                         ++all;

@@ -17,7 +17,7 @@ namespace kestrel::module::skill {
             std::uniform_real_distribution<double> offset(-0.03, 0.03);
             for (const bool left : {false, true}) {
                 const test::Placement p{left, 0.22 + offset(rng), offset(rng)};
-                const test::KickOutcome out = test::kick_from(p);
+                const test::KickOutcome out = test::kick_from(p, left ? 42 : 41);
                 std::cout << (left ? "left" : "right") << " foot, ball " << p.forward << " m ahead, " << p.left
                           << " m left of the sole: moved " << out.moved.transpose() << " m\n";
                 EXPECT_TRUE(out.kicked);

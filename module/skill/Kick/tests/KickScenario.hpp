@@ -83,8 +83,9 @@ namespace kestrel::module::skill::test {
         plant.install<Kick>();
     }
 
-    inline KickOutcome kick_from(const Placement& p) {
+    inline KickOutcome kick_from(const Placement& p, std::uint64_t seed) {
         sim::WorldDescription w;
+        w.seed  = seed;
         w.robot = nugus::sim_robot();
         w.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(-2.0, 0.0, 0.0), nugus::stand_pose()});
         w.ball_position = Eigen::Vector3d(3.0, 2.5, w.ball.radius);
