@@ -44,6 +44,15 @@ namespace kestrel::testing {
             return edits;
         }
 
+        /// One line per edit: "  kept", "- only expected", "+ only actual".
+        std::string lines_of(const std::vector<Edit>& edits) {
+            std::ostringstream out;
+            for (const Edit& e : edits) {
+                out << e.op << ' ' << *e.line << '\n';
+            }
+            return out.str();
+        }
+
         std::string quoted_or_end(const std::vector<std::string>& lines, std::size_t index) {
             return index < lines.size() ? '"' + lines[index] + '"' : std::string("nothing (the list ends)");
         }
@@ -51,11 +60,7 @@ namespace kestrel::testing {
     }  // namespace
 
     std::string diff(const std::vector<std::string>& expected, const std::vector<std::string>& actual) {
-        std::ostringstream out;
-        for (const Edit& e : edit_script(expected, actual)) {
-            out << e.op << ' ' << *e.line << '\n';
-        }
-        return out.str();
+        return lines_of(edit_script(expected, actual));
     }
 
     ::testing::AssertionResult events_equal(const std::vector<std::string>& expected,
@@ -73,7 +78,7 @@ namespace kestrel::testing {
                << "event lists differ from line " << first + 1 << ": expected " << quoted_or_end(expected, first)
                << ", got " << quoted_or_end(actual, first) << "; " << missing << " missing, " << extra
                << " extra (- expected only, + actual only):\n"
-               << diff(expected, actual);
+               << lines_of(edits);
     }
 
     Harness::Harness(Clock::time_point start)
