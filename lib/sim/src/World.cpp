@@ -337,7 +337,6 @@ namespace kestrel::sim {
     }
 
     RawSensors World::read_sensors(int robot) {
-        sync();
         const auto& r = robots_.at(static_cast<std::size_t>(robot));
         const auto& n = description_.noise;
         auto& v       = noise_->robots[static_cast<std::size_t>(robot)];
@@ -360,6 +359,11 @@ namespace kestrel::sim {
                 qvel   = snapshot->qvel.data();
                 sensor = snapshot->sensordata.data();
             }
+        }
+        // the current state's sensors need derived quantities brought up to date (a late reading was recorded
+        // with them)
+        if (sensor == data_->sensordata) {
+            sync();
         }
 
         RawSensors s;
