@@ -2,9 +2,9 @@
 // Truth stays out of the robot: no robot module or role reads the simulator's ground truth
 // (message::platform::GroundTruth, CameraGroundTruth). Only the simulator platform, which produces it, evaluation
 // code (tests, tools, a role's judge) and stand-ins whose names say so may name it.
+#include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -16,10 +16,28 @@ namespace kestrel::message {
 
         namespace fs = std::filesystem;
 
-        /// True when `text` names a ground-truth message type as a word (GroundTruthStandIn does not count).
+        bool identifier_char(char c) {
+            return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+        }
+
+        /// True when `text` names a ground-truth message type as a word: GroundTruth or CameraGroundTruth, not
+        /// part of a longer name (GroundTruthStandIn does not count).
         bool names_truth(const std::string& text) {
-            static const std::regex word(R"(\b(Camera)?GroundTruth\b)");
-            return std::regex_search(text, word);
+            const std::string word = "GroundTruth";
+            for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) {
+                const std::size_t end = at + word.size();
+                if (end < text.size() && identifier_char(text[end])) {
+                    continue;
+                }
+                std::size_t begin = at;
+                if (begin >= 6 && text.compare(begin - 6, 6, "Camera") == 0) {
+                    begin -= 6;
+                }
+                if (begin == 0 || !identifier_char(text[begin - 1])) {
+                    return true;
+                }
+            }
+            return false;
         }
 
         /// True for the files allowed to read the truth, by their place in the tree (relative to the root).
@@ -69,6 +87,8 @@ namespace kestrel::message {
             EXPECT_TRUE(names_truth("on<Trigger<Sensors>, With<message::platform::GroundTruth>>()"));
             EXPECT_TRUE(names_truth("using Truth = platform::CameraGroundTruth;"));
             EXPECT_FALSE(names_truth("plant.install<GroundTruthStandIn>();"));
+            EXPECT_FALSE(names_truth("struct MyGroundTruth {};"));
+            EXPECT_TRUE(names_truth("GroundTruth"));
             EXPECT_TRUE(may_read_truth("module/platform/Simulator/src/Simulator.cpp"));
             EXPECT_TRUE(may_read_truth("module/skill/GetUp/tests/GetUpScenario.hpp"));
             EXPECT_TRUE(may_read_truth("roles/demo/GroundTruthStandIn.hpp"));
