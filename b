@@ -112,6 +112,7 @@ build() {
 
 cmd_build() {
     parse_preset "$@"
+    cmd_setup
     build "${REST[@]+"${REST[@]}"}"
 }
 
@@ -147,6 +148,7 @@ cmd_run() {
     local role="$1"
     shift
     [ "${1:-}" = "--" ] && shift
+    cmd_setup
     build "role_$role"
     exec "build/$PRESET/bin/$role" "$@"
 }
@@ -159,6 +161,7 @@ cmd_bench() {
     fi
     [ "${1:-}" = "--" ] && shift
     args=("$@")
+    cmd_setup
     configure
     local targets
     if [ -n "$area" ]; then
