@@ -101,7 +101,11 @@ namespace kestrel::module::skill {
             emit<Task>(std::make_unique<PlayScript>(PlayScript{name, 1.0}));
             return true;
         };
-        auto give_up = [this, state]() {
+        // the next script for how the robot lies, or, out of rolls or attempts, hold and wait to be stood up
+        auto try_again = [this, state, play_for_lying](bool attempts_left) {
+            if (attempts_left && play_for_lying()) {
+                return;
+            }
             state->phase = State::Phase::GAVE_UP;
             log<WARN>("not standing after", state->attempts, "get-up attempts: waiting to be stood up");
             emit<Task>(std::make_unique<director::Continue>());
@@ -109,22 +113,18 @@ namespace kestrel::module::skill {
 
         // Done only when the sensors measure STANDING; a script that ended proves nothing
         on<Provide<GetUpTask>, Needs<PlayScript>, Every<20, Per<std::chrono::seconds>>>().then(
-            "get up", [this, state, play_for_lying, give_up](const GetUpTask&, RunReason reason) {
+            "get up", [this, state, try_again](const GetUpTask&, RunReason reason) {
                 State& s = *state;
                 if (reason == RunReason::NEW_TASK) {
                     s.rolls    = 0;
                     s.attempts = 0;
-                    if (!play_for_lying()) {
-                        give_up();
-                    }
+                    try_again(true);
                     return;
                 }
                 if (reason == RunReason::SUBTASK_DONE && s.phase == State::Phase::PLAYING) {
                     if (s.rolling) {
                         // the roll has played: classify again from where it ended
-                        if (!play_for_lying()) {
-                            give_up();
-                        }
+                        try_again(true);
                         return;
                     }
                     // the get-up script has played; hold its last frame until the sensors agree
@@ -143,9 +143,7 @@ namespace kestrel::module::skill {
                     // the script ended but the robot is not up: try again from how it lies now
                     log<WARN>("get-up attempt", s.attempts, "failed: the sensors say", to_string(s.stance));
                     s.rolls = 0;
-                    if (s.attempts >= MAX_ATTEMPTS || !play_for_lying()) {
-                        give_up();
-                    }
+                    try_again(s.attempts < MAX_ATTEMPTS);
                     return;
                 }
                 emit<Task>(std::make_unique<director::Continue>());

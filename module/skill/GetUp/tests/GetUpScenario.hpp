@@ -109,6 +109,10 @@ namespace kestrel::module::skill::test {
             });
         }
         static constexpr auto START = 500ms;  ///< when the task is given (the robot lies still until then)
+        /// the robot's own view, for the trace: the measured stance, the attitude estimate, the feet
+        message::behaviour::Stability measured;
+        Eigen::Matrix3d Rwt = Eigen::Matrix3d::Identity();
+        std::array<bool, 2> feet{};
 
     private:
         std::string seconds() const {
@@ -117,12 +121,6 @@ namespace kestrel::module::skill::test {
             return s.str();
         }
         bool asked_ = false;
-
-    public:
-        /// the robot's own view, for the trace: the measured stance, the attitude estimate, the feet
-        message::behaviour::Stability measured;
-        Eigen::Matrix3d Rwt = Eigen::Matrix3d::Identity();
-        std::array<bool, 2> feet{};
     };
 
     /// the config folders of the modules the scenario installs, read in place through the search path

@@ -35,8 +35,8 @@ namespace kestrel::module::skill {
 
     namespace {
         /// s, the control period (100 Hz)
-        constexpr double DT = 0.01;
-    }  // namespace
+        constexpr double DT = 0.01;  ///< s, the control period (100 Hz)
+    }                                // namespace
 
     struct Walk::State {
         State()

@@ -6,7 +6,9 @@ namespace kestrel::filter {
     /// Gains of the yaw complementary filter (state_estimation.md 1.5). NUbots use alpha 0.01 and beta 0.005; with
     /// the simulator's realistic robot (feet that slip on turf of varying friction, a biased gyro) the kinematic yaw
     /// misses the slip's rotation and the bias term learns it away, so Kestrel trusts the gyro five times longer:
-    /// over 11.6 m walks on seeds 101-107 the odometry drift fell from 7.4 % to 4.5 % of the distance on average.
+    /// over 11.6 m walks on seeds 101-107 the odometry drift fell from 7.4 % to 4.5 % of the distance on average
+    /// (a sweep of SensorFusionScenario's walk over seeds and gains at commit 1fcd438, made with a temporary edit of
+    /// the test that is not kept; test_filter_scenario_slow reproduces the tested seed, 27: 3.9 %).
     struct YawFilterConfig {
         double alpha    = 0.002;  ///< weight of the kinematic yaw per update (low-pass on kinematics)
         double beta     = 0.001;  ///< gyro-bias learning rate per update
