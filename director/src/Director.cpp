@@ -318,6 +318,15 @@ namespace kestrel::director {
         impl_->log(LogLevel::ERROR, "director: Done emitted outside a provider; ignored");
     }
 
+    void DirectorService::emit_failed(std::string reason) {
+        if (current_frame != nullptr && current_frame->service == this) {
+            current_frame->pack.done    = true;
+            current_frame->pack.failure = reason.empty() ? std::string("no reason given") : std::move(reason);
+            return;
+        }
+        impl_->log(LogLevel::ERROR, "director: Failed emitted outside a provider; ignored");
+    }
+
     void DirectorService::emit_continue() {
         if (current_frame != nullptr && current_frame->service == this) {
             current_frame->pack.keep = true;

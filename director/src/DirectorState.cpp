@@ -59,7 +59,7 @@ namespace kestrel::director {
                 os << ": idle";
             }
             if (g.done) {
-                os << " [done]";
+                os << (g.failure.empty() ? " [done]" : " [failed: " + g.failure + "]");
             }
             if (g.waiting) {
                 os << " [waiting]";

@@ -93,7 +93,8 @@ namespace kestrel::director {
             Provider* active_provider = nullptr;
             std::vector<TaskPtr> subtasks;  // current pack (sorted)
             std::vector<TaskPtr> watchers;
-            bool done   = false;
+            bool done = false;
+            std::optional<std::string> failure;  // with done: the task could not be done, and why
             bool zombie = false;
             TaskPtr pushing_task;
             Provider* pushed_provider = nullptr;
@@ -739,7 +740,8 @@ namespace kestrel::director {
             ++changes;
             x->active_task = nullptr;
             x->done        = false;
-            x->zombie      = true;
+            x->failure.reset();
+            x->zombie = true;
             reevaluate_group(x);
             if (x->active_task) {
                 x->zombie = false;
@@ -964,11 +966,15 @@ namespace kestrel::director {
                              "director: provider " + p->name + " emitted Done together with other tasks; they are " +
                                  "ignored");
                 }
-                if (g->done) {
+                if (g->done && g->failure == pack.failure) {
                     return;
                 }
-                g->done = true;
+                g->done    = true;
+                g->failure = pack.failure;
                 ++changes;
+                if (pack.failure) {
+                    host.log(LogLevel::WARN, "director: provider " + p->name + " failed its task: " + *pack.failure);
+                }
                 Group* parent = g->active_task->requester;
                 if (parent->is_root) {
                     // Done on a root task removes it
@@ -982,6 +988,7 @@ namespace kestrel::director {
                 return;
             }
             g->done = false;
+            g->failure.reset();
             // a Wait belongs to the pack: re-emitting without it cancels it
             if (g->wait) {
                 timer.cancel(*g->wait);
@@ -1230,7 +1237,9 @@ namespace kestrel::director {
         UsesInfo info;
         auto git = s.groups.find(type);
         if (git != s.groups.end()) {
-            info.done = git->second->done;
+            info.done    = git->second->done;
+            info.failed  = git->second->failure.has_value();
+            info.failure = git->second->failure.value_or("");
         }
         if (p == nullptr) {
             return info;
@@ -1302,6 +1311,7 @@ namespace kestrel::director {
             dg.active_task     = g->active_task ? g->active_task->id : 0;
             dg.active_provider = g->active_provider != nullptr ? g->active_provider->id : 0;
             dg.done            = g->done;
+            dg.failure         = g->failure.value_or("");
             dg.pushing_task    = g->pushing_task ? g->pushing_task->id : 0;
             dg.pushed_provider = g->pushed_provider != nullptr ? g->pushed_provider->id : 0;
             dg.waiting         = g->wait.has_value();

@@ -52,5 +52,21 @@ namespace kestrel::director::test {
             EXPECT_EQ(h.solver.version(), v);
         }
 
+        TEST(DirectorState, dump_shows_a_failed_task_and_why) {
+            Harness h;
+            h.provide("Play", [](Ctx& c) {
+                if (c.reason == RunReason::SUBTASK_DONE) {
+                    c.keep();
+                } else {
+                    c.emit("Kick");
+                }
+            });
+            h.provide("Kick", [](Ctx& c) { c.fail("no kick script"); });
+            h.emit_root("Play");
+            const std::string text = to_string(h.solver.snapshot());
+            EXPECT_NE(text.find("group Kick: running Kick#"), std::string::npos) << text;
+            EXPECT_NE(text.find("[failed: no kick script]"), std::string::npos) << text;
+        }
+
     }  // namespace
 }  // namespace kestrel::director::test

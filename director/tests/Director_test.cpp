@@ -1557,6 +1557,39 @@ namespace kestrel::director {
                       "child stopped"});
         }
 
+        // ---- failed_task: a provider that cannot do its task says why, and the parent reads it
+        struct FailParent {};
+        struct FailSub {};
+
+        class FailReactor : public BehaviourReactor {
+        public:
+            FailReactor(Environment env, Events& events) : BehaviourReactor(std::move(env)) {
+                on<Provide<FailParent>, Uses<FailSub>>().then(
+                    [this, &events](const FailParent&, RunReason r, const Uses<FailSub>& sub) {
+                        if (r == RunReason::SUBTASK_DONE) {
+                            events.push_back("parent saw done " + std::to_string(sub.done) + " failed " +
+                                             std::to_string(sub.failed) + ": " + sub.failure);
+                            emit<Task>(std::make_unique<Failed>(Failed{"the child could not: " + sub.failure}));
+                        } else {
+                            emit<Task>(std::make_unique<FailSub>());
+                        }
+                    });
+                on<Provide<FailSub>>().then([this] { emit<Task>(std::make_unique<Failed>(Failed{"no script"})); });
+                on<Stop<FailParent>>().then([&events] { events.push_back("parent stopped"); });
+            }
+        };
+
+        TEST(DirectorAdapter, failed_task) {
+            Plant p;
+            p.install<FailReactor>();
+            p.start();
+            p.step("emitting parent", [&] { p.root(FailParent{}); });
+            // the failure reaches the parent with its reason; the parent's own Failed removes the root task
+            p.expect({"emitting parent", "parent saw done 1 failed 1: no script", "parent stopped"});
+            EXPECT_TRUE(p.logged("failed its task: no script"));
+            EXPECT_TRUE(p.logged("failed its task: the child could not: no script"));
+        }
+
         TEST(DirectorAdapter, root_done) {
             Plant p;
             p.install<DoneReactor>();

@@ -36,6 +36,10 @@ namespace kestrel::director::test {
         void log(const std::string& event);
         void emit(const std::string& type, const std::string& text = "", int priority = 0, bool optional = false);
         void done() { pack.done = true; }
+        void fail(const std::string& reason) {
+            pack.done    = true;
+            pack.failure = reason;
+        }
         void keep() { pack.keep = true; }
         void wait_for(std::chrono::nanoseconds dt);
         void state(const std::string& type, int value);

@@ -3,6 +3,8 @@
 // of a one-thread run (Start/Stop run inline, Provide runs are queued first in, first out).
 #include "kestrel/director/Solver.hpp"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "Harness.hpp"
@@ -272,6 +274,55 @@ namespace kestrel::director::test {
                            "emitting task again",
                            "task executed, done",
                            "task stopped"});
+            EXPECT_TRUE(h.solver.snapshot().tasks.empty());
+        }
+
+        TEST(DirectorSolver, failed_task) {
+            Harness h;
+            h.provide("Parent", [](Ctx& c) {
+                const UsesInfo child = c.uses("Child");
+                c.log(std::string(to_string(c.reason)) + " done " + std::to_string(child.done) + " failed " +
+                      std::to_string(child.failed) + " '" + child.failure + "'");
+                if (c.reason == RunReason::SUBTASK_DONE) {
+                    c.keep();
+                } else {
+                    c.emit("Child", c.msg);
+                }
+            });
+            h.provide("Child", [](Ctx& c) {
+                if (c.msg == "cannot") {
+                    c.fail("no script");
+                } else if (c.msg == "can") {
+                    c.done();
+                }
+            });
+            h.step("a child that cannot", [&] { h.emit_root("Parent", "cannot"); });
+            h.step("a child that runs", [&] { h.emit_root("Parent", "running"); });
+            h.step("a child that can", [&] { h.emit_root("Parent", "can"); });
+            // Failed is a Done that says why; the next pack that is neither clears it, a plain Done is no failure
+            expect_events(h,
+                          {"a child that cannot",
+                           "NEW_TASK done 0 failed 0 ''",
+                           "SUBTASK_DONE done 1 failed 1 'no script'",
+                           "a child that runs",
+                           "NEW_TASK done 1 failed 1 'no script'",
+                           "a child that can",
+                           "NEW_TASK done 0 failed 0 ''",
+                           "SUBTASK_DONE done 1 failed 0 ''"});
+            // the Director says who failed and why, and the state dump shows it
+            const auto failed_log = std::find_if(h.logs.begin(), h.logs.end(), [](const auto& l) {
+                return l.first == LogLevel::WARN && l.second.find("failed its task: no script") != std::string::npos;
+            });
+            EXPECT_NE(failed_log, h.logs.end());
+        }
+
+        TEST(DirectorSolver, failed_root_task) {
+            Harness h;
+            h.provide("Task", [](Ctx& c) { c.fail("out of reach"); });
+            h.stop("Task", [](Ctx& c) { c.log("task stopped"); });
+            h.step("emitting task", [&] { h.emit_root("Task"); });
+            // a root task that fails is removed, as with Done
+            expect_events(h, {"emitting task", "task stopped"});
             EXPECT_TRUE(h.solver.snapshot().tasks.empty());
         }
 

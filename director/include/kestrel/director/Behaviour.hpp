@@ -10,7 +10,7 @@
 #include "kestrel/director/Director.hpp"
 
 /// The Director's words for reactors: Provide, Start, Stop, Needs, Uses, When, Causing, the Task emit scope and the
-/// special tasks Done, Continue and Wait. Semantics: docs/director.md.
+/// special tasks Done, Failed, Continue and Wait. Semantics: docs/director.md.
 ///
 /// ```cpp
 /// class Kick : public kestrel::director::BehaviourReactor {
@@ -106,12 +106,14 @@ namespace kestrel::director {
     template <typename T>
     struct Uses {
         RunState run_state = RunState::NO_TASK;  ///< NO_TASK, QUEUED (emitted, not running) or RUNNING
-        bool done          = false;              ///< T's group reported Done
+        bool done          = false;              ///< T's group reported Done or Failed
+        bool failed        = false;              ///< T's group reported Failed: it could not do the task
+        std::string failure;                     ///< why (the Failed's reason; empty unless failed)
 
         static Uses get(const TaskContext& ctx) {
             UsesInfo info =
                 detail::service(ctx.plant).uses(detail::provider_id(ctx.reaction), type_key<T>(), detail::name_of<T>());
-            return Uses{info.run_state, info.done};
+            return Uses{info.run_state, info.done, info.failed, std::move(info.failure)};
         }
     };
 
@@ -156,6 +158,11 @@ namespace kestrel::director {
 
     /// Special task: "I finished my task" (re-runs the parent with SUBTASK_DONE; removes a root task).
     struct Done {};
+    /// Special task: "I cannot do my task" — a Done that says why (the parent re-runs with SUBTASK_DONE and reads
+    /// Uses<T>::failed and ::failure; a root task is removed; the Director logs a warning naming the provider).
+    struct Failed {
+        std::string reason;
+    };
     /// Special task: keep the previous pack unchanged (and its Wait).
     struct Continue {};
     /// Special task: re-run this provider with RunReason::WAIT at `time` (plant clock).
@@ -176,6 +183,8 @@ namespace kestrel::director {
             auto& service = detail::service(plant);
             if constexpr (std::is_same_v<T, Done>) {
                 service.emit_done();
+            } else if constexpr (std::is_same_v<T, Failed>) {
+                service.emit_failed(data ? std::move(data->reason) : std::string());
             } else if constexpr (std::is_same_v<T, Continue>) {
                 service.emit_continue();
             } else if constexpr (std::is_same_v<T, Wait>) {
@@ -215,6 +224,7 @@ namespace kestrel::director {
         using Causing   = director::Causing<State, value>;
         using Task      = director::Task;
         using Done      = director::Done;
+        using Failed    = director::Failed;
         using Continue  = director::Continue;
         using Wait      = director::Wait;
         using RunReason = director::RunReason;

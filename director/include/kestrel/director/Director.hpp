@@ -106,6 +106,7 @@ namespace kestrel::director {
                        bool optional,
                        std::string name);
         void emit_done();
+        void emit_failed(std::string reason);
         void emit_continue();
         void emit_wait(Clock::time_point at);
 

@@ -40,6 +40,7 @@ namespace kestrel::director {
             std::uint64_t active_task     = 0;  ///< 0: none
             std::uint32_t active_provider = 0;  ///< 0: none
             bool done                     = false;
+            std::string failure;                    ///< with done: why the task failed (empty: it succeeded)
             std::uint64_t pushing_task    = 0;      ///< task pushing this group, 0: none
             std::uint32_t pushed_provider = 0;      ///< provider the push redirects to
             bool waiting                  = false;  ///< a Wait is scheduled

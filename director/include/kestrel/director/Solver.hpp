@@ -42,7 +42,9 @@ namespace kestrel::director {
     /// Uses<T> information: what happened to the task of type T that this provider's group emitted.
     struct UsesInfo {
         RunState run_state = RunState::NO_TASK;  ///< NO_TASK: not emitted; QUEUED: emitted but not running; RUNNING
-        bool done          = false;              ///< the group providing T reported Done for its current task
+        bool done          = false;  ///< the group providing T reported Done (or Failed) for its current task
+        bool failed        = false;  ///< ... and it was Failed: the task could not be done
+        std::string failure;         ///< why, as the provider said (empty unless failed)
     };
 
     /// A When<State, cmp, value> condition: the provider may only run while validator(current state) is true.
@@ -81,6 +83,7 @@ namespace kestrel::director {
     struct Pack {
         std::vector<TaskSpec> tasks;
         bool done = false;                             ///< Done: this provider finished its task
+        std::optional<std::string> failure;            ///< Failed (with done): it finished without doing it, and why
         bool keep = false;                             ///< Continue: keep the previous pack unchanged
         std::optional<std::chrono::nanoseconds> wait;  ///< Wait: re-run at this time of the host clock
     };
