@@ -6,6 +6,7 @@
 #include <deque>
 #include <limits>
 #include <random>
+#include <sstream>
 
 #include <mujoco/mujoco.h>
 
@@ -65,6 +66,14 @@ namespace kestrel::sim {
             ServoTarget target;
         };
         std::deque<Command> commands;  ///< in order of time
+
+        /// a push in progress (World::push)
+        struct Push {
+            int robot               = 0;
+            Eigen::Vector3d force_f = Eigen::Vector3d::Zero();  ///< N, field frame, at the torso origin
+            long steps_left         = 0;
+        };
+        std::vector<Push> pushes;
 
         void forget_history() {
             for (auto& h : history) {
@@ -282,21 +291,74 @@ namespace kestrel::sim {
                 apply_servo(c.robot, c.servo, c.target);
                 commands.pop_front();
             }
-            if (history.empty()) {
-                mj_step(model_, data_);
-                continue;
-            }
             // keep this step's state for late readings: positions before the step, and the sensors the step
             // computes from them
-            Noise::Snapshot& h = history[noise_->next];
-            noise_->next       = (noise_->next + 1) % history.size();
-            h.time             = data_->time;
-            std::copy_n(data_->qpos, model_->nq, h.qpos.begin());
-            std::copy_n(data_->qvel, model_->nv, h.qvel.begin());
-            mj_step(model_, data_);
-            std::copy_n(data_->sensordata, model_->nsensordata, h.sensordata.begin());
+            Noise::Snapshot* h = nullptr;
+            if (!history.empty()) {
+                h            = &history[noise_->next];
+                noise_->next = (noise_->next + 1) % history.size();
+                h->time      = data_->time;
+                std::copy_n(data_->qpos, model_->nq, h->qpos.begin());
+                std::copy_n(data_->qvel, model_->nv, h->qvel.begin());
+            }
+            if (noise_->pushes.empty()) {
+                mj_step(model_, data_);
+            } else {
+                // the push's torque about the torso's centre of mass needs this step's body positions: the
+                // split step (equal to mj_step for the Euler integrator) computes them first
+                mj_step1(model_, data_);
+                apply_pushes();
+                mj_step2(model_, data_);
+                if (noise_->pushes.empty()) {
+                    // the last push is over: no force is left behind for the next step
+                    mju_zero(data_->xfrc_applied, 6 * model_->nbody);
+                }
+            }
+            if (h != nullptr) {
+                std::copy_n(data_->sensordata, model_->nsensordata, h->sensordata.begin());
+            }
         }
         dirty_ = true;
+    }
+
+    void World::push(int robot, const Eigen::Vector3d& force_f, double duration) {
+        if (robot < 0 || robot >= robot_count()) {
+            throw Error("push: no robot " + std::to_string(robot) + " (the world has " + std::to_string(robot_count()) +
+                        ")");
+        }
+        if (!force_f.allFinite() || force_f.norm() > MAX_PUSH_FORCE) {
+            std::ostringstream os;
+            os << "push: force (" << force_f.x() << ", " << force_f.y() << ", " << force_f.z() << ") N on robot "
+               << robot << " must be finite and at most " << MAX_PUSH_FORCE << " N";
+            throw Error(os.str());
+        }
+        if (!std::isfinite(duration) || duration < 0.0 || duration > MAX_PUSH_DURATION) {
+            std::ostringstream os;
+            os << "push: duration " << duration << " s on robot " << robot << " must be in [0, " << MAX_PUSH_DURATION
+               << "] s";
+            throw Error(os.str());
+        }
+        const auto steps = std::lround(duration / description_.timestep);
+        if (steps > 0 && force_f != Eigen::Vector3d::Zero()) {
+            noise_->pushes.push_back({robot, force_f, steps});
+        }
+    }
+
+    void World::apply_pushes() {
+        // xfrc_applied acts at a body's centre of mass: a force at the torso origin adds the torque of its arm
+        mju_zero(data_->xfrc_applied, 6 * model_->nbody);
+        for (auto& p : noise_->pushes) {
+            const int b = robots_[static_cast<std::size_t>(p.robot)].root_body;
+            const Eigen::Vector3d r =
+                Eigen::Map<const Eigen::Vector3d>(data_->xpos + 3 * static_cast<std::ptrdiff_t>(b)) -
+                Eigen::Map<const Eigen::Vector3d>(data_->xipos + 3 * static_cast<std::ptrdiff_t>(b));
+            Eigen::Map<Eigen::Vector3d> force(data_->xfrc_applied + 6 * static_cast<std::ptrdiff_t>(b));
+            Eigen::Map<Eigen::Vector3d> torque(data_->xfrc_applied + 6 * static_cast<std::ptrdiff_t>(b) + 3);
+            force += p.force_f;
+            torque += r.cross(p.force_f);
+            --p.steps_left;
+        }
+        std::erase_if(noise_->pushes, [](const Noise::Push& p) { return p.steps_left <= 0; });
     }
 
     void World::set_servo(int robot, int servo, const ServoTarget& target) {
@@ -543,6 +605,7 @@ namespace kestrel::sim {
         mj_resetData(model_, data_);
         noise_->rng.seed(description_.seed);
         noise_->commands.clear();
+        noise_->pushes.clear();
         noise_->next = 0;
         for (int i = 0; i < robot_count(); ++i) {
             const auto& p = description_.robots[static_cast<std::size_t>(i)];

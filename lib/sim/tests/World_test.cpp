@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
@@ -339,6 +340,100 @@ namespace kestrel::sim {
             EXPECT_EQ(world.geom_labels()[static_cast<std::size_t>(mj_name2id(m, mjOBJ_GEOM, "red1_torso_box0"))],
                       Label::ROBOT);
             EXPECT_EQ(world.geom_labels()[static_cast<std::size_t>(world.floor_geom())], Label::FIELD);
+        }
+
+        // the robot's whole linear momentum (kg m/s, field frame): its subtree mass times its centre of mass velocity
+        Eigen::Vector3d robot_momentum(World& world, int robot) {
+            world.sync();
+            mj_subtreeVel(world.model(), world.data());
+            const int root = mj_name2id(world.model(),
+                                        mjOBJ_BODY,
+                                        (world.description().robots[static_cast<std::size_t>(robot)].prefix +
+                                         world.description().robot.model->link(0).name)
+                                            .c_str());
+            return world.model()->body_subtreemass[root] *
+                   Eigen::Map<const Eigen::Vector3d>(world.data()->subtree_linvel + 3 * root);
+        }
+
+        TEST(World, PushChangesTheMomentumByTheImpulse) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            // two identical robots in free fall, 3 m above the floor (nothing touches them for these 0.12 s); one
+            // is pushed: the difference of their momenta is the push's impulse, whatever the servos do inside
+            const auto description = perfect_robot(urdf);
+            World pushed(description), free(description);
+            Eigen::Isometry3d H = Eigen::Isometry3d::Identity();
+            H.translation()     = Eigen::Vector3d(-1.0, 0.5, 3.0);
+            for (World* w : {&pushed, &free}) {
+                w->place_robot(0, H, nugus_stand_pose());
+            }
+            const Eigen::Vector3d force(40.0, -25.0, 15.0);
+            pushed.push(0, force, 0.1);  // 50 steps of 2 ms
+            const Eigen::Vector3d p0 = robot_momentum(pushed, 0);
+            pushed.step(60);
+            free.step(60);
+            const Eigen::Vector3d gained  = robot_momentum(pushed, 0) - p0 - (robot_momentum(free, 0) - p0);
+            const Eigen::Vector3d impulse = force * 0.1;
+            EXPECT_LT((gained - impulse).norm(), 0.01 * impulse.norm()) << gained.transpose();
+            for (const auto& c : pushed.contacts()) {
+                EXPECT_TRUE(c.geom1.rfind("red1_", 0) != 0 && c.geom2.rfind("red1_", 0) != 0) << c.geom1 << c.geom2;
+            }
+            // the push is over: no force is left on any body
+            for (int i = 0; i < 6 * pushed.model()->nbody; ++i) {
+                ASSERT_EQ(pushed.data()->xfrc_applied[i], 0.0) << i;
+            }
+            // the force acts at the torso origin, not its centre of mass: the pushed robot also turns
+            EXPECT_GT((pushed.Hft(0).linear() - free.Hft(0).linear()).norm(), 1e-3);
+        }
+
+        TEST(World, PushOfNoDurationDoesNothingAndResetEndsAPush) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            World a(perfect_robot(urdf)), b(perfect_robot(urdf));
+            a.push(0, Eigen::Vector3d(100.0, 0.0, 0.0), 0.0);
+            a.push(0, Eigen::Vector3d(100.0, 0.0, 0.0), 0.0009);  // under half a step
+            a.step(50);
+            b.step(50);
+            const auto sa = state(a), sb = state(b);
+            EXPECT_EQ(std::memcmp(sa.data(), sb.data(), sa.size() * sizeof(double)), 0);
+            a.push(0, Eigen::Vector3d(100.0, 0.0, 0.0), 5.0);
+            a.reset();
+            b.reset();
+            a.step(50);
+            b.step(50);
+            const auto ra = state(a), rb = state(b);
+            EXPECT_EQ(std::memcmp(ra.data(), rb.data(), ra.size() * sizeof(double)), 0);
+        }
+
+        TEST(World, PushRefusesImpossibleArguments) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            World world(perfect_robot(urdf));
+            const double nan = std::numeric_limits<double>::quiet_NaN();
+            const double inf = std::numeric_limits<double>::infinity();
+            const Eigen::Vector3d ok(10.0, 0.0, 0.0);
+            struct Case {
+                int robot;
+                Eigen::Vector3d force;
+                double duration;
+                const char* expected;
+            };
+            const std::vector<Case> cases{
+                {-1, ok, 0.1, "no robot -1"},
+                {1, ok, 0.1, "no robot 1"},
+                {0, Eigen::Vector3d(nan, 0.0, 0.0), 0.1, "finite"},
+                {0, Eigen::Vector3d(0.0, inf, 0.0), 0.1, "finite"},
+                {0, Eigen::Vector3d(0.0, 0.0, 1e6), 0.1, "at most"},
+                {0, ok, -0.1, "duration"},
+                {0, ok, nan, "duration"},
+                {0, ok, inf, "duration"},
+                {0, ok, 11.0, "duration"},
+            };
+            for (const auto& c : cases) {
+                try {
+                    world.push(c.robot, c.force, c.duration);
+                    ADD_FAILURE() << "accepted " << c.expected;
+                } catch (const Error& e) {
+                    EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos) << e.what();
+                }
+            }
         }
 
         TEST(World, BadInputGivesAClearError) {

@@ -101,6 +101,18 @@ namespace kestrel::sim {
         void place_robot(int robot, const Eigen::Isometry3d& Hft, std::span<const double> joints);
         /// Teleports the ball (centre in {f}) with a velocity.
         void place_ball(const Eigen::Vector3d& rBFf, const Eigen::Vector3d& vBf = Eigen::Vector3d::Zero());
+        /// N, the largest push force push() accepts (about 150 times the NUgus' weight).
+        static constexpr double MAX_PUSH_FORCE = 10000.0;
+        /// s, the longest push push() accepts.
+        static constexpr double MAX_PUSH_DURATION = 10.0;
+        /// Pushes a robot: the force `force_f` (N, in the field frame) acts at the torso (root link) origin for
+        /// `duration` seconds of simulated time, across the following step() calls, then stops. The duration is
+        /// rounded to whole timesteps (a push shorter than half a step does nothing), so the impulse given is
+        /// force_f x (steps x timestep). Pushes add up; reset() ends them, a teleport does not. Throws sim::Error
+        /// for a robot the world does not have, a force that is not finite or above MAX_PUSH_FORCE, or a duration
+        /// that is not finite, negative or above MAX_PUSH_DURATION.
+        void push(int robot, const Eigen::Vector3d& force_f, double duration);
+
         /// Back to the description's initial state: time 0, placements, servo targets, noise generator reseeded.
         void reset();
 
@@ -125,6 +137,7 @@ namespace kestrel::sim {
         void apply_servo(int robot, int servo, const ServoTarget& target);
         void apply_placement(int robot, const Eigen::Isometry3d& Hft, std::span<const double> joints);
         void level_on_ground(int robot, const Eigen::Vector2d& rTFf);
+        void apply_pushes();
 
         WorldDescription description_;
         field::FieldModel field_;
