@@ -4,6 +4,9 @@ kestrel_add_library(module_skill_Kick
     PUBLIC kestrel::director kestrel::framework kestrel::message
     PRIVATE kestrel::script_config kestrel::nugus)
 target_include_directories(kestrel_module_skill_Kick PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# the skill on the module harness: Done after its script, Failed with a missing or broken script
+kestrel_add_test(skill_Kick SOURCES tests/Kick_test.cpp
+    DEPS kestrel::module_skill_Kick kestrel::director kestrel::framework_testing kestrel::nugus)
 # the kick's stack on the simulated NUgus (tests/KickScenario.hpp)
 set(KICK_SCENARIO_DEPS kestrel::module_skill_Kick kestrel::module_skill_Walk kestrel::module_actuation_Servos
     kestrel::module_input_SensorFilter kestrel::module_platform_Simulator kestrel::director kestrel::nugus_sim)

@@ -26,7 +26,8 @@ namespace kestrel::module::actuation {
         std::optional<script::Timeline> timeline;
         std::vector<script::Setpoint> setpoints = std::vector<script::Setpoint>(nugus::SERVO_COUNT);
         Clock::time_point start{};
-        bool played = false;  ///< the current task's script has played to its end
+        bool played = false;                 ///< the current task's script has played to its end
+        std::optional<std::string> failure;  ///< why the current task's script could not be played
     };
 
     Script::Script(Environment environment) : Script(std::move(environment), nugus::robot_files().scripts) {}
@@ -54,18 +55,26 @@ namespace kestrel::module::actuation {
                     emit<Task>(std::make_unique<director::Done>());
                     return;
                 }
+                // one that could not be played stays Failed (it is not loaded again every tick)
+                if (!s.timeline && s.failure && reason != RunReason::NEW_TASK) {
+                    emit<Task>(std::make_unique<director::Failed>(director::Failed{*s.failure}));
+                    return;
+                }
                 if (reason == RunReason::NEW_TASK || !s.timeline) {
                     // a new script starts from where the joints are now
+                    s.failure.reset();
                     try {
                         const std::array<std::filesystem::path, 1> dirs{s.directory};
                         const script::Script loaded =
                             script::load_script(script::find_script(task.name, dirs), nugus::SERVO_NAMES);
                         s.timeline.emplace(loaded, s.joints, task.duration_modifier);
                     } catch (const std::exception& e) {
-                        // a missing or broken script must not hang its parent: report and finish
-                        log<ERROR>("script '" + task.name + "':", e.what());
+                        // a missing or broken script must not hang its parent, nor pass for played: report, Fail
+                        s.failure = "script '" + task.name + "': " + e.what();
+                        log<ERROR>(*s.failure);
                         s.timeline.reset();
-                        emit<Task>(std::make_unique<director::Done>());
+                        s.played = false;
+                        emit<Task>(std::make_unique<director::Failed>(director::Failed{*s.failure}));
                         return;
                     }
                     s.start  = powerplant.clock().now();

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Script playback through the Director on a one-thread stepped plant: a parent asks for a two-frame script; the
 // servo batches reach each frame's target at the frame's end, the head goes in its own group, and the parent hears
-// Done once the last frame has ended. A script that does not exist is reported and finishes at once.
+// Done once the last frame has ended. A script that does not exist is reported and Fails at once, naming it.
 #include "Script.hpp"
 
 #include <chrono>
@@ -29,15 +29,24 @@ namespace kestrel::module::actuation {
         class Parent : public director::BehaviourReactor {
         public:
             /// keep: the parent holds on to the played script's task (Continue) instead of dropping it
-            Parent(Environment env, std::string name, std::vector<double>& done, bool keep)
+            /// failures: the failure reasons the parent heard (one per SUBTASK_DONE that was a Failed)
+            Parent(Environment env,
+                   std::string name,
+                   std::vector<double>& done,
+                   std::vector<std::string>& failures,
+                   bool keep)
                 : BehaviourReactor(std::move(env)) {
                 on<Startup>().then([this] { emit<Task>(std::make_unique<Root>(), 1); });
                 on<Provide<Root>, Needs<message::motion::PlayScript>>().then(
-                    [this, name, &done, keep](const Root&, RunReason reason) {
+                    [this, name, &done, &failures, keep](
+                        const Root&, RunReason reason, const Uses<message::motion::PlayScript>& script) {
                         if (reason == RunReason::NEW_TASK) {
                             emit<Task>(
                                 std::make_unique<message::motion::PlayScript>(message::motion::PlayScript{name, 1.0}));
                         } else if (reason == RunReason::SUBTASK_DONE) {
+                            if (script.failed) {
+                                failures.push_back(script.failure);
+                            }
                             done.push_back(
                                 std::chrono::duration<double>(powerplant.clock().now().time_since_epoch()).count());
                             if (keep) {
@@ -80,6 +89,7 @@ namespace kestrel::module::actuation {
 
         struct Played {
             std::vector<double> done;
+            std::vector<std::string> failures;
             std::vector<Batch> batches;
         };
         Played play(const std::string& name, bool keep = false) {
@@ -88,7 +98,7 @@ namespace kestrel::module::actuation {
             plant.install<director::Director>();
             plant.install<Script>(script_dir());
             plant.install<Servos>();
-            plant.install<Parent>(name, run.done, keep);
+            plant.install<Parent>(name, run.done, run.failures, keep);
             plant.install<Recorder>(run.batches);
             plant.start();
             // joints all at 0 when the script starts
@@ -118,6 +128,7 @@ namespace kestrel::module::actuation {
         TEST(Script, EachFrameArrivesOnTimeAndDoneFollowsTheLastFrame) {
             const Played run = play("Nod");
             ASSERT_EQ(run.done.size(), 1U);
+            EXPECT_TRUE(run.failures.empty());
             EXPECT_GE(run.done[0], 0.5 - 1e-9);
             EXPECT_LE(run.done[0], 0.52);
             // the first frame's targets are reached at its end (0.2 s)
@@ -155,10 +166,20 @@ namespace kestrel::module::actuation {
             EXPECT_LE(run.batches.back().time, run.done[0]) << "the script started again after its Done";
         }
 
-        TEST(Script, AMissingScriptIsDoneAtOnceWithoutServoCommands) {
+        TEST(Script, AMissingScriptFailsAtOnceWithoutServoCommands) {
             const Played run = play("NoSuchScript");
             ASSERT_EQ(run.done.size(), 1U);
             EXPECT_LT(run.done[0], 0.02);
+            ASSERT_EQ(run.failures.size(), 1U);
+            EXPECT_EQ(run.failures[0].rfind("script 'NoSuchScript': ", 0), 0U) << run.failures[0];
+            EXPECT_TRUE(run.batches.empty());
+        }
+
+        TEST(Script, AMissingScriptWhoseTaskIsKeptStaysFailed) {
+            // the parent keeps the task: the script is not looked for again, and it never turns into a Done
+            const Played run = play("NoSuchScript", true);
+            ASSERT_EQ(run.done.size(), 1U);
+            ASSERT_EQ(run.failures.size(), 1U);
             EXPECT_TRUE(run.batches.empty());
         }
 

@@ -4,6 +4,8 @@
 #include <array>
 #include <chrono>
 #include <optional>
+#include <string>
+#include <variant>
 #include <vector>
 
 #include "kestrel/message/behaviour.hpp"
@@ -19,15 +21,43 @@ namespace kestrel::module::skill {
     using message::motion::BodyServos;
     using KickTask = message::motion::Kick;
 
+    namespace {
+        /// A kick script as loaded at install, or why it could not be.
+        using LoadedScript = std::variant<script::Script, std::string>;
+
+        LoadedScript load(const std::filesystem::path& file) {
+            try {
+                return script::load_script(file, nugus::SERVO_NAMES);
+            } catch (const std::exception& e) {
+                return std::string(e.what());
+            }
+        }
+    }  // namespace
+
     struct Kick::State {
+        LoadedScript left;
+        LoadedScript right;
         std::vector<double> joints = std::vector<double>(nugus::SERVO_COUNT, 0.0);  ///< rad, latest encoders
         std::optional<script::Timeline> timeline;
         Clock::time_point start{};
         std::optional<Eigen::Vector3d> rBTt;  ///< the ball of the kick being (or last) played
+        std::optional<std::string> failure;   ///< why the last kick could not be played (it stays Failed)
     };
 
-    Kick::Kick(Environment environment) : BehaviourReactor(std::move(environment)), state_(std::make_shared<State>()) {
+    Kick::Kick(Environment environment) : Kick(std::move(environment), nugus::robot_files().scripts) {}
+
+    Kick::Kick(Environment environment, const std::filesystem::path& scripts)
+        : BehaviourReactor(std::move(environment)), state_(std::make_shared<State>()) {
         auto state = state_;
+        // both scripts at install: a broken one is reported now, and each kick with it fails with the reason
+        state->left  = load(scripts / "KickLeft.yaml");
+        state->right = load(scripts / "KickRight.yaml");
+        for (const LoadedScript* s : {&state->left, &state->right}) {
+            if (const auto* error = std::get_if<std::string>(s)) {
+                log<ERROR>("cannot kick with this foot:", *error);
+            }
+        }
+
         on<Trigger<message::input::Sensors>>().then("joints", [state](const message::input::Sensors& s) {
             if (s.servo_position.size() == state->joints.size()) {
                 state->joints = s.servo_position;
@@ -48,15 +78,25 @@ namespace kestrel::module::skill {
                 // Done once played)
                 const bool new_kick = reason == RunReason::NEW_TASK && s.rBTt != task.rBTt;
                 if (!new_kick && !s.timeline) {
-                    emit<Task>(std::make_unique<director::Done>());
+                    if (s.failure) {
+                        emit<Task>(std::make_unique<director::Failed>(director::Failed{*s.failure}));
+                    } else {
+                        emit<Task>(std::make_unique<director::Done>());
+                    }
                     return;
                 }
                 if (new_kick) {
                     s.rBTt = task.rBTt;
                     // the foot on the ball's side kicks; the script starts from where the joints are
-                    const bool left = task.rBTt.y() > 0.0;
-                    const auto file = nugus::robot_files().scripts / (left ? "KickLeft.yaml" : "KickRight.yaml");
-                    s.timeline.emplace(script::load_script(file, nugus::SERVO_NAMES), s.joints);
+                    const bool left            = task.rBTt.y() > 0.0;
+                    const LoadedScript& loaded = left ? s.left : s.right;
+                    s.failure.reset();
+                    if (const auto* error = std::get_if<std::string>(&loaded)) {
+                        s.failure = "no kick script: " + *error;
+                        emit<Task>(std::make_unique<director::Failed>(director::Failed{*s.failure}));
+                        return;
+                    }
+                    s.timeline.emplace(std::get<script::Script>(loaded), s.joints);
                     s.start = powerplant.clock().now();
                     log<INFO>("kicking with the", left ? "left" : "right", "foot");
                 }

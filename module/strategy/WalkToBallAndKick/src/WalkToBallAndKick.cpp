@@ -118,6 +118,11 @@ namespace kestrel::module::strategy {
         on<Provide<PlayTask>, Uses<KickBall>>().then(
             "play", [this, state](const PlayTask& task, RunReason reason, const Uses<KickBall>& kick) {
                 State& s = *state;
+                if (reason == RunReason::SUBTASK_DONE && kick.failed) {
+                    log<WARN>("could not kick:", kick.failure);
+                    emit<Task>(std::make_unique<Failed>(Failed{kick.failure}));
+                    return;
+                }
                 if (reason == RunReason::SUBTASK_DONE && kick.done) {
                     log<INFO>("kicked");
                     emit<Task>(std::make_unique<Done>());
@@ -176,6 +181,10 @@ namespace kestrel::module::strategy {
         on<Provide<KickBall>, Uses<KickTask>, Every<20, Per<std::chrono::seconds>>>().then(
             "kick", [this, state](const KickBall&, RunReason reason, const Uses<KickTask>& kick) {
                 const State& s = *state;
+                if (reason == RunReason::SUBTASK_DONE && kick.failed) {
+                    emit<Task>(std::make_unique<Failed>(Failed{kick.failure}));
+                    return;
+                }
                 if (reason == RunReason::SUBTASK_DONE && kick.done) {
                     emit<Task>(std::make_unique<Done>());
                     return;

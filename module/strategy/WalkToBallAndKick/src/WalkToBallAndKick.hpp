@@ -22,9 +22,11 @@ namespace kestrel::module::strategy {
     /// chosen once per task. Done after the kick.
     ///
     /// Consumes: message::strategy::WalkToBallAndKick (Provide, 20 Hz); message::localisation::Ball,
-    ///           message::localisation::Field, message::input::Sensors (Htw); Uses message::motion::Kick (its Done)
+    ///           message::localisation::Field, message::input::Sensors (Htw); Uses message::motion::Kick (its Done or
+    ///           Failed)
     /// Emits:    message::motion::Walk (priority 10), message::motion::Kick (priority 20, once aligned),
-    ///           message::motion::Look (priority 5, the ball as a point) as tasks; Done after the kick
+    ///           message::motion::Look (priority 5, the ball as a point) as tasks; Done after the kick, Failed (with
+    ///           the kick's reason) when the kick fails
     /// Config:   config/WalkToBallAndKick.yaml (WalkToBallAndKickConfig)
     class WalkToBallAndKick : public director::BehaviourReactor {
     public:

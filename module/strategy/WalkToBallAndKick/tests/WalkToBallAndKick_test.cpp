@@ -5,6 +5,7 @@
 // is Done and every skill task goes away. Also the approach geometry and the choice of foot.
 #include "WalkToBallAndKick.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -18,6 +19,7 @@
 #include "kestrel/director/Director.hpp"
 #include "kestrel/framework/Configuration.hpp"
 #include "kestrel/framework/Harness.hpp"
+#include "kestrel/framework/LogLevel.hpp"
 #include "kestrel/message/input.hpp"
 #include "kestrel/message/localisation.hpp"
 #include "kestrel/message/motion.hpp"
@@ -38,10 +40,11 @@ namespace kestrel::module::strategy {
         }
 
         /// Stand-ins for the skills: each writes down every task it is given (once per distinct task) and its stop;
-        /// the kick is Done 0.5 s after it started.
+        /// the kick is Done (or, with `kick_fails`, Failed) 0.5 s after it started.
         class Skills : public director::BehaviourReactor {
         public:
-            explicit Skills(Environment env, std::vector<std::string>& seen) : BehaviourReactor(std::move(env)) {
+            Skills(Environment env, std::vector<std::string>& seen, bool kick_fails = false)
+                : BehaviourReactor(std::move(env)) {
                 // one line per change of what a skill is asked (a re-emitted equal task is not news)
                 auto last = std::make_shared<std::map<std::string, std::string>>();
                 auto note = [&seen, last](std::string line) {
@@ -64,7 +67,7 @@ namespace kestrel::module::strategy {
                 });
                 on<Stop<Look>>().then([note] { note("look stopped"); });
                 on<Provide<Kick>, Every<100, Per<std::chrono::seconds>>>().then(
-                    [this, note](const Kick& k, RunReason reason) {
+                    [this, note, kick_fails](const Kick& k, RunReason reason) {
                         if (reason == RunReason::NEW_TASK) {
                             note(format("kick %.2f %.2f %.2f", k.rBTt.x(), k.rBTt.y(), k.rBTt.z()));
                             if (!started_) {
@@ -73,7 +76,11 @@ namespace kestrel::module::strategy {
                             }
                         }
                         if (powerplant.clock().now() - start_ >= 500ms) {
-                            emit<Task>(std::make_unique<director::Done>());
+                            if (kick_fails) {
+                                emit<Task>(std::make_unique<director::Failed>(director::Failed{"no kick script"}));
+                            } else {
+                                emit<Task>(std::make_unique<director::Done>());
+                            }
                         }
                     });
                 on<Stop<Kick>>().then([note] { note("kick stopped"); });
@@ -100,6 +107,62 @@ namespace kestrel::module::strategy {
             auto sensors = std::make_unique<message::input::Sensors>();
             sensors->Htw = Eigen::Translation3d(x, y, 0.45).inverse() * Eigen::Isometry3d::Identity();
             h.plant().emit(std::move(sensors));
+        }
+
+        /// The play's events: the skills' tasks, and what the play and the Director logged (WARN and up).
+        struct Played {
+            std::vector<std::string> seen;
+            std::vector<std::string> warnings;
+        };
+
+        Played play_from_two_metres(bool kick_fails) {
+            Played out;
+            testing::Harness h;
+            h.record<LogMessage>([&out](const LogMessage& m) {
+                if (m.level >= WARN) {
+                    out.warnings.push_back(m.text);
+                }
+                return m.text;
+            });
+            const std::filesystem::path dir =
+                std::filesystem::path(KESTREL_SOURCE_DIR) / "module/strategy/WalkToBallAndKick/config";
+            auto& configuration = h.plant().extension<ConfigurationService>();
+            configuration.set_layers(ConfigurationLayers{dir, "", "", "", 200ms});
+            configuration.set_search_path({dir});
+            h.install<director::Director>();
+            h.install<WalkToBallAndKick>();
+            h.install<Skills>(out.seen, kick_fails);
+            h.install<Striker>();
+            h.start();
+            auto ball  = std::make_unique<message::localisation::Ball>();
+            ball->rBWw = Eigen::Vector3d(2.0, 0.0, 0.07);
+            h.plant().emit(std::move(ball));
+            h.plant().emit(std::make_unique<message::localisation::Field>());
+            robot_at(h, 0.0, 0.0);
+            h.plant().advance_by(200ms);
+            robot_at(h, 1.785, 0.135);
+            h.plant().advance_by(1200ms);
+            return out;
+        }
+
+        // a kick that cannot be played fails the play with its reason: every skill task goes, as after a kick, and
+        // the failure is logged by the play and by the Director, naming the reason
+        TEST(WalkToBallAndKick, AFailedKickFailsThePlayWithTheReason) {
+            const Played ok     = play_from_two_metres(false);
+            const Played failed = play_from_two_metres(true);
+            EXPECT_EQ(failed.seen, ok.seen) << testing::diff(ok.seen, failed.seen);
+            ASSERT_FALSE(failed.seen.empty());
+            EXPECT_EQ(failed.seen.back(), "look stopped");
+            const auto says = [&](const std::string& part) {
+                return std::any_of(failed.warnings.begin(), failed.warnings.end(), [&](const std::string& w) {
+                    return w.find(part) != std::string::npos;
+                });
+            };
+            EXPECT_TRUE(says("could not kick: no kick script"));
+            EXPECT_TRUE(says("failed its task: no kick script"));
+            for (const std::string& w : ok.warnings) {
+                EXPECT_EQ(w.find("fail"), std::string::npos) << w;
+            }
         }
 
         TEST(WalkToBallAndKick, WalksThenKicksWhenLinedUpThenIsDone) {
