@@ -25,9 +25,35 @@ PACKAGES=(
 PRESET="${KESTREL_PRESET:-release}"
 JOBS="${KESTREL_JOBS:-$(nproc)}"
 
+PRESETS="release|debug|asan|tsan"
+
 die() {
     echo "b: $*" >&2
     exit 2
+}
+
+# a bad command line: the message, the usage line, status 64 (EX_USAGE, as every Kestrel tool); nothing has run
+usage_error() {
+    echo "b: $*" >&2
+    echo "usage: ./b <command> [args] (./b help lists them)" >&2
+    exit 64
+}
+
+# check_preset <option> <value>: the value names a CMake preset
+check_preset() {
+    case "$2" in
+        release | debug | asan | tsan) ;;
+        "") usage_error "$1 needs a value ($PRESETS)" ;;
+        *) usage_error "$1: expected one of $PRESETS, got '$2'" ;;
+    esac
+}
+
+# need_value <option> <number of arguments left, the option included> [value]: an option's value is there and is
+# not another option
+need_value() {
+    if [ "$2" -lt 2 ] || [[ "${3:-}" == -* ]]; then
+        usage_error "$1 needs a value${4:+ ($4)}"
+    fi
 }
 
 usage() {
@@ -60,6 +86,7 @@ missing_packages() {
 }
 
 cmd_setup() {
+    [ $# -eq 0 ] || usage_error "setup: takes no arguments, got '$1'"
     local missing
     missing="$(missing_packages)"
     if [ -z "$missing" ]; then
@@ -84,14 +111,30 @@ parse_preset() {
     REST=()
     while [ $# -gt 0 ]; do
         case "$1" in
-            --preset) PRESET="$2"; shift 2 ;;
-            --preset=*) PRESET="${1#*=}"; shift ;;
+            --preset)
+                need_value --preset $# "${2:-}" "$PRESETS"
+                check_preset --preset "$2"
+                PRESET="$2"
+                shift 2
+                ;;
+            --preset=*) check_preset --preset "${1#*=}"; PRESET="${1#*=}"; shift ;;
             --asan) PRESET=asan; shift ;;
             --tsan) PRESET=tsan; shift ;;
             --debug) PRESET=debug; shift ;;
+            --) REST+=("$@"); break ;;
             *) REST+=("$1"); shift ;;
         esac
     done
+}
+
+# no_options <command> <args...>: none of the arguments may be an option (they are targets or areas)
+no_options() {
+    local command="$1"
+    shift
+    for a in "$@"; do
+        [[ "$a" == -* ]] && usage_error "$command: unknown option '$a'"
+    done
+    return 0
 }
 
 configure() {
@@ -112,6 +155,7 @@ build() {
 
 cmd_build() {
     parse_preset "$@"
+    no_options build "${REST[@]+"${REST[@]}"}"
     cmd_setup
     build "${REST[@]+"${REST[@]}"}"
 }
@@ -125,7 +169,7 @@ cmd_test() {
             --all) select=() ;;
             --slow) select=(-L slow) ;;
             --) extra=("${args[@]:$((i + 1))}"); break ;;
-            *) extra+=("${args[$i]}") ;;
+            *) usage_error "test: unknown option '${args[$i]}' (ctest's arguments go after --)" ;;
         esac
         i=$((i + 1))
     done
@@ -144,9 +188,14 @@ cmd_test() {
 }
 
 cmd_run() {
-    [ $# -ge 1 ] || die "run: which role? (ls roles/)"
+    local roles
+    roles="$(cd roles && ls -d -- */ 2>/dev/null | tr -d / | tr '\n' ' ')"
+    [ $# -ge 1 ] || usage_error "run: which role? (${roles% })"
     local role="$1"
     shift
+    [[ "$role" == -* ]] && usage_error "run: unknown option '$role'"
+    [[ "$role" =~ ^[A-Za-z0-9_]+$ ]] && [ -f "roles/$role/CMakeLists.txt" ] ||
+        usage_error "run: unknown role '$role' (${roles% })"
     [ "${1:-}" = "--" ] && shift
     cmd_setup
     build "role_$role"
@@ -158,6 +207,11 @@ cmd_bench() {
     if [ $# -gt 0 ] && [ "$1" != "--" ]; then
         area="$1"
         shift
+        [[ "$area" == -* ]] && usage_error "bench: unknown option '$area'"
+        [[ "$area" =~ ^[a-z0-9_]+$ ]] || usage_error "bench: expected an area name like 'sim', got '$area'"
+    fi
+    if [ $# -gt 0 ] && [ "$1" != "--" ]; then
+        usage_error "bench: unexpected argument '$1' (the benchmarks' arguments go after --)"
     fi
     [ "${1:-}" = "--" ] && shift
     args=("$@")
@@ -190,6 +244,8 @@ cpp_files() {
 }
 
 cmd_format() {
+    [ $# -eq 0 ] || { [ $# -eq 1 ] && [ "$1" = "--check" ]; } ||
+        usage_error "format: expected nothing or --check, got '$*'"
     command -v clang-format >/dev/null || die "format: clang-format is missing; run ./b setup"
     if [ "${1:-}" = "--check" ]; then
         local bad=0
@@ -209,12 +265,17 @@ cmd_lint() {
     local dir="" files=()
     while [ $# -gt 0 ]; do
         case "$1" in
-            --build-dir) dir="$2"; shift 2 ;;
-            --build-dir=*) dir="${1#*=}"; shift ;;
-            --preset) PRESET="$2"; shift 2 ;;
-            --preset=*) PRESET="${1#*=}"; shift ;;
+            --build-dir) need_value --build-dir $# "${2:-}" "a build folder"; dir="$2"; shift 2 ;;
+            --build-dir=*) dir="${1#*=}"; [ -n "$dir" ] || usage_error "--build-dir needs a value (a build folder)"; shift ;;
+            --preset)
+                need_value --preset $# "${2:-}" "$PRESETS"
+                check_preset --preset "$2"
+                PRESET="$2"
+                shift 2
+                ;;
+            --preset=*) check_preset --preset "${1#*=}"; PRESET="${1#*=}"; shift ;;
             --) shift; files=("$@"); break ;;
-            *) die "lint: unknown option '$1'" ;;
+            *) usage_error "lint: unknown option '$1'" ;;
         esac
     done
     command -v clang-tidy >/dev/null || die "lint: clang-tidy is missing; run ./b setup"
@@ -245,9 +306,11 @@ cmd_lint() {
 }
 
 cmd_module() {
-    [ "${1:-}" = "new" ] || die "module: usage: ./b module new <layer>/<Name>"
+    [ "${1:-}" = "new" ] || usage_error "module: expected 'new <layer>/<Name>', got '${1:-}'"
+    [ $# -le 2 ] || usage_error "module new: unexpected argument '$3'"
     local spec="${2:-}"
-    [[ "$spec" =~ ^([a-z]+)/([A-Z][A-Za-z0-9]*)$ ]] || die "module new: expected <layer>/<Name> like skill/Walk, got '$spec'"
+    [[ "$spec" =~ ^([a-z]+)/([A-Z][A-Za-z0-9]*)$ ]] ||
+        usage_error "module new: expected <layer>/<Name> like skill/Walk, got '$spec'"
     local layer="${BASH_REMATCH[1]}" name="${BASH_REMATCH[2]}"
     local dir="module/$layer/$name"
     [ -e "$dir" ] && die "module new: $dir already exists"
@@ -320,8 +383,8 @@ EOF
 }
 
 [ $# -ge 1 ] || {
-    usage
-    exit 2
+    usage >&2
+    exit 64
 }
 command="$1"
 shift
@@ -331,10 +394,20 @@ case "$command" in
     test) cmd_test "$@" ;;
     run)
         # only options before the role name choose the preset; everything after it belongs to the role
-        while [ $# -gt 0 ] && [[ "$1" == --* ]] && [ "$1" != "--" ]; do
-            parse_preset "$1" "${2:-}"
-            [ "$1" = "--preset" ] && shift
-            shift
+        while [ $# -gt 0 ] && [[ "$1" == -* ]]; do
+            case "$1" in
+                --preset)
+                    need_value --preset $# "${2:-}" "$PRESETS"
+                    check_preset --preset "$2"
+                    PRESET="$2"
+                    shift 2
+                    ;;
+                --preset=*) check_preset --preset "${1#*=}"; PRESET="${1#*=}"; shift ;;
+                --asan) PRESET=asan; shift ;;
+                --tsan) PRESET=tsan; shift ;;
+                --debug) PRESET=debug; shift ;;
+                *) usage_error "run: unknown option '$1' (the role's own options go after its name)" ;;
+            esac
         done
         cmd_run "$@"
         ;;
@@ -342,6 +415,9 @@ case "$command" in
     format) cmd_format "$@" ;;
     lint) cmd_lint "$@" ;;
     module) cmd_module "$@" ;;
-    help | -h | --help) usage ;;
-    *) usage; die "unknown command '$command'" ;;
+    help | -h | --help)
+        [ $# -eq 0 ] || usage_error "help: takes no arguments, got '$1'"
+        usage
+        ;;
+    *) usage_error "unknown command '$command'" ;;
 esac

@@ -1,21 +1,19 @@
 // SPDX-License-Identifier: MIT
 // kestrel_find_robot <name>: prints the folder robot <name> is read from (kestrel::robot::find_robot), or the
-// places looked in and exit status 1.
+// places looked in and exit status 1; a bad command line is status 64 (lib/cli/README.md).
 #include <cstdio>
-#include <exception>
+#include <string>
 
+#include "kestrel/cli/Parser.hpp"
 #include "kestrel/robot/RobotFolder.hpp"
 
 int main(int argc, char** argv) {
-    if (argc != 2) {
-        std::fprintf(stderr, "usage: %s <robot name>\n", argv[0]);
-        return 2;
-    }
-    try {
-        std::printf("%s\n", kestrel::robot::find_robot(argv[1]).c_str());
-        return 0;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "%s\n", e.what());
-        return 1;
-    }
+    namespace cli = kestrel::cli;
+    std::string name;
+    cli::Parser p("kestrel_find_robot", "Prints the folder a robot is read from, or every place looked in.");
+    p.text("ROBOT", name, "robot name", "the robot's folder name, e.g. nugus");
+    return cli::run_main(p, argc, argv, [&] {
+        std::printf("%s\n", kestrel::robot::find_robot(name).c_str());
+        return cli::EXIT_OK;
+    });
 }
