@@ -208,7 +208,7 @@ namespace kestrel::process {
         pthread_sigmask(SIG_SETMASK, &before, nullptr);
 
         if (error != 0) {
-            input_error_ = error == EPIPE ? "it stopped reading its input" : "writing its input: " + errno_text(error);
+            input_error_ = error == EPIPE ? "stopped reading its input" : "writing its input: " + errno_text(error);
             return false;
         }
         return true;

@@ -75,7 +75,7 @@ namespace kestrel::process {
         if (!child_->write(rgb.data(), rgb.size())) {
             // the encoder gave up: say how it ended
             const Status s = child_->wait();
-            fail(program_ + " " + child_->input_error() + " after " + std::to_string(frames_) + " frames and " +
+            fail(program_ + " " + child_->input_error() + " after " + std::to_string(frames_) + " frame(s) and " +
                  s.describe());
             return false;
         }

@@ -83,7 +83,7 @@ namespace kestrel::process {
                 ok = child.write(block.data(), block.size());
             }
             EXPECT_FALSE(ok);
-            EXPECT_EQ(child.input_error(), "it stopped reading its input");
+            EXPECT_EQ(child.input_error(), "stopped reading its input");
             EXPECT_FALSE(child.write(block.data(), 1));  // and stays failed
             EXPECT_EQ(child.wait().code, 1);
             sigset_t pending;
