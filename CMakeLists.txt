@@ -28,7 +28,7 @@ enable_testing()
 set(KESTREL_SUBDIRS framework message director)
 foreach(parent lib module/input module/platform module/actuation module/skill module/planning module/strategy
         module/purpose module/vision module/localisation module/network module/support module/output robot roles
-        tools)
+        tools tests)
     # CONFIGURE_DEPENDS: a folder that gains a CMakeLists.txt joins the next build without a manual re-configure
     file(GLOB children CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${parent}/*/CMakeLists.txt)
     list(SORT children)

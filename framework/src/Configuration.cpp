@@ -67,6 +67,23 @@ namespace kestrel {
         return files;
     }
 
+    std::vector<std::filesystem::path> ConfigurationService::resolve(const std::filesystem::path& file) const {
+        std::vector<std::filesystem::path> files = files_for(file);
+        std::error_code error;
+        if (std::filesystem::exists(files.front(), error)) {
+            return files;  // a directory or unreadable default is reported by the loader, under its path
+        }
+        std::vector<std::filesystem::path> folders = search_path();
+        if (folders.empty()) {
+            folders.push_back(layers().root);
+        }
+        std::string looked;
+        for (const auto& folder : folders) {
+            looked += (looked.empty() ? "" : ", ") + folder.string();
+        }
+        throw config::Error(file.string(), "", "not found; looked in: " + looked + " (the default layer must exist)");
+    }
+
     ConfigurationService::Stamp ConfigurationService::stamp(const std::filesystem::path& file) {
         Stamp s;
         std::error_code error;
@@ -75,7 +92,13 @@ namespace kestrel {
             return s;
         }
         s.modified = std::filesystem::last_write_time(file, error);
-        // content too, so an edit within the file system's time granularity is still seen
+        // content too, so an edit within the file system's time granularity is still seen; a file too large to be a
+        // configuration is stamped by its size (its reload reports it)
+        const auto size = std::filesystem::file_size(file, error);
+        if (error || size > config::MAX_FILE_BYTES) {
+            s.content_hash = static_cast<std::size_t>(size);
+            return s;
+        }
         std::ifstream in(file, std::ios::binary);
         std::ostringstream content;
         content << in.rdbuf();
@@ -156,25 +179,15 @@ namespace kestrel {
 
     namespace detail {
 
-        config::Document load_layers(const std::vector<std::filesystem::path>& files,
-                                     PowerPlant& plant,
-                                     const std::string& reactor_name) {
-            std::vector<std::filesystem::path> present;
-            for (const auto& f : files) {
-                if (std::filesystem::exists(f)) {
-                    present.push_back(f);
-                }
+        config::Document load_layers(const std::vector<std::filesystem::path>& files) {
+            std::error_code error;
+            if (files.empty()) {
+                throw config::Error("", "", "no configuration files given");
             }
-            if (present.empty() || present.front() != files.front()) {
-                plant.emit_log(WARN,
-                               WARN,
-                               reactor_name,
-                               files.front().string() + ": missing; using the built-in defaults of its config struct");
+            if (!std::filesystem::exists(files.front(), error)) {
+                throw config::Error(files.front().string(), "", "missing; the default layer must exist");
             }
-            if (present.empty()) {
-                return config::Document::from_string("{}", files.front().string());
-            }
-            return config::Document::layered(present);
+            return config::Document::layered(files);
         }
 
     }  // namespace detail

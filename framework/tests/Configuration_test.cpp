@@ -114,16 +114,80 @@ TEST(Configuration, LayersMergeMapsAndReplaceScalarsAndSequences) {
     EXPECT_EQ(c.name, "base");
 }
 
-TEST(Configuration, ANullInAnOverrideUnsetsTheKeyToTheStructDefault) {
+TEST(Configuration, ANullInAnOverrideIsAnErrorNamingTheOverride) {
     const ConfigDir dir("null");
     write_layers(dir);
     dir.write("soccer/Walk.yaml", "name: ~\n");
     PowerPlant plant(PowerPlant::stepped());
     plant.extension<ConfigurationService>().set_layers(layers(dir));
+    try {
+        plant.install<Walk>();
+        FAIL() << "a key without a value must not load";
+    } catch (const config::Error& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  (dir.root() / "soccer/Walk.yaml").string() + ": name: no value; expected a string");
+    }
+}
+
+TEST(Configuration, AnIncompleteDefaultIsAnErrorNamingTheMissingKey) {
+    const ConfigDir dir("incomplete");
+    dir.write("Walk.yaml", "height: 0.05\nnested: {x: 1}\nlist: []\nname: base\n");
+    PowerPlant plant(PowerPlant::stepped());
+    plant.extension<ConfigurationService>().set_layers(ConfigurationLayers{dir.root(), "", "", "", 200ms});
+    try {
+        plant.install<Walk>();
+        FAIL() << "a default layer without every key must not load";
+    } catch (const config::Error& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  (dir.root() / "Walk.yaml").string() + ": nested.y: missing; expected an integer");
+    }
+    dir.write("Walk.yaml", "");
+    EXPECT_THROW(plant.install<Walk>(), config::Error);
+}
+
+TEST(Configuration, ADefaultThatIsADirectoryIsAnError) {
+    const ConfigDir dir("directory");
+    fs::create_directories(dir.root() / "Walk.yaml");
+    PowerPlant plant(PowerPlant::stepped());
+    plant.extension<ConfigurationService>().set_layers(ConfigurationLayers{dir.root(), "", "", "", 200ms});
+    try {
+        plant.install<Walk>();
+        FAIL() << "a directory must not read as an empty file";
+    } catch (const config::Error& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  (dir.root() / "Walk.yaml").string() + ": is a directory, expected a YAML file");
+    }
+}
+
+TEST(Configuration, DeletingTheDefaultDuringReloadKeepsTheRunningValues) {
+    const ConfigDir dir("deleted");
+    write_layers(dir);
+    PowerPlant plant(PowerPlant::stepped());
+    auto& service = plant.extension<ConfigurationService>();
+    service.set_layers(layers(dir));
+    auto& log  = plant.install<LogCatcher>();
     auto& walk = plant.install<Walk>();
-    ASSERT_EQ(walk.seen.size(), 1U);
-    EXPECT_EQ(walk.seen[0].name, "default");  // neither the default file's "base" nor a null
-    EXPECT_DOUBLE_EQ(walk.seen[0].height, 0.05);
+    plant.start();
+    fs::remove(dir.root() / "Walk.yaml");
+    EXPECT_EQ(service.poll(), 1);
+    plant.run_until_idle();
+    ASSERT_EQ(walk.seen.size(), 1U);  // no reaction ran with built-in values
+    EXPECT_DOUBLE_EQ(walk.seen[0].height, 0.07);
+    ASSERT_FALSE(log.messages.empty());
+    EXPECT_EQ(log.messages.back().level, ERROR);
+    EXPECT_NE(log.messages.back().text.find((dir.root() / "Walk.yaml").string() + ": missing"), std::string::npos)
+        << log.messages.back().text;
+    EXPECT_NE(log.messages.back().text.find("keeping the running values"), std::string::npos);
+    // an override deleted is a plain reload without it
+    write_layers(dir);
+    EXPECT_EQ(service.poll(), 1);
+    plant.run_until_idle();
+    ASSERT_EQ(walk.seen.size(), 2U);
+    fs::remove(dir.root() / "soccer/Walk.yaml");
+    EXPECT_EQ(service.poll(), 1);
+    plant.run_until_idle();
+    ASSERT_EQ(walk.seen.size(), 3U);
+    EXPECT_DOUBLE_EQ(walk.seen[2].height, 0.05);
 }
 
 TEST(Configuration, EditingAnOverrideReRunsTheReactionOnceWithMergedValues) {
@@ -150,7 +214,7 @@ TEST(Configuration, EditingAnOverrideReRunsTheReactionOnceWithMergedValues) {
 
 TEST(Configuration, ABadFileAtInstallIsAnErrorNamingFileAndKey) {
     const ConfigDir dir("bad_install");
-    dir.write("Walk.yaml", "height: 0.05\nhieght: 0.1\n");
+    dir.write("Walk.yaml", "height: 0.05\nnested: {x: 1, y: 2}\nlist: []\nname: base\nhieght: 0.1\n");
     PowerPlant plant(PowerPlant::stepped());
     plant.extension<ConfigurationService>().set_layers(ConfigurationLayers{dir.root(), "", "", "", 200ms});
     try {
@@ -198,24 +262,18 @@ TEST(Configuration, ABadEditIsLoggedAndTheOldValuesStay) {
     EXPECT_DOUBLE_EQ(walk.seen[1].height, 0.1);
 }
 
-TEST(Configuration, AMissingDefaultWarnsUsesStructDefaultsAndIsWatched) {
+TEST(Configuration, AMissingDefaultIsAnErrorNamingTheFolderSearched) {
     const ConfigDir dir("missing");
     PowerPlant plant(PowerPlant::stepped());
     auto& service = plant.extension<ConfigurationService>();
     service.set_layers(ConfigurationLayers{dir.root(), "", "", "", 200ms});
-    auto& log  = plant.install<LogCatcher>();
-    auto& walk = plant.install<Walk>();
-    ASSERT_EQ(walk.seen.size(), 1U);
-    EXPECT_DOUBLE_EQ(walk.seen[0].height, 0.05);
-    ASSERT_EQ(log.messages.size(), 1U);
-    EXPECT_EQ(log.messages[0].level, WARN);
-    EXPECT_NE(log.messages[0].text.find("Walk.yaml: missing"), std::string::npos) << log.messages[0].text;
-    plant.start();
-    dir.write("Walk.yaml", "height: 0.12\n");
-    EXPECT_EQ(service.poll(), 1);
-    plant.run_until_idle();
-    ASSERT_EQ(walk.seen.size(), 2U);
-    EXPECT_DOUBLE_EQ(walk.seen[1].height, 0.12);
+    try {
+        plant.install<Walk>();
+        FAIL() << "a missing default must not fall back to built-in values";
+    } catch (const config::Error& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "Walk.yaml: not found; looked in: " + dir.root().string() + " (the default layer must exist)");
+    }
 }
 
 TEST(Configuration, AThreadedPlantWatchesByItself) {
@@ -262,7 +320,7 @@ TEST(Configuration, TheFirstSearchPathFolderHoldingTheDefaultIsTheRootOfAllItsLa
     // "empty" holds no Walk.yaml; "walk" holds its default and a platform override; "late" holds another default
     // and a role override that must not be mixed in
     dir.write("empty/Other.yaml", "height: 0.2\n");
-    dir.write("walk/Walk.yaml", "height: 0.05\nnested: {x: 1, y: 2}\nname: walk\n");
+    dir.write("walk/Walk.yaml", "height: 0.05\nnested: {x: 1, y: 2}\nlist: []\nname: walk\n");
     dir.write("walk/sim/Walk.yaml", "nested: {y: 8}\n");
     dir.write("late/Walk.yaml", "height: 0.15\nname: late\n");
     dir.write("late/soccer/Walk.yaml", "height: 0.19\n");
@@ -293,22 +351,21 @@ TEST(Configuration, TheFirstSearchPathFolderHoldingTheDefaultIsTheRootOfAllItsLa
     EXPECT_DOUBLE_EQ(walk.seen[1].height, 0.11);
 }
 
-TEST(Configuration, ASearchPathWithoutTheDefaultReportsItMissingInTheFirstFolder) {
+TEST(Configuration, ASearchPathWithoutTheDefaultReportsEveryFolderSearched) {
     const ConfigDir dir("search_missing");
     dir.write("b/Other.yaml", "height: 0.2\n");
     PowerPlant plant(PowerPlant::stepped());
     auto& service = plant.extension<ConfigurationService>();
     service.set_layers(ConfigurationLayers{dir.root(), "", "", "", 200ms});
     service.set_search_path({dir.root() / "a", dir.root() / "b"});
-    EXPECT_EQ(service.root_for("Walk.yaml"), dir.root() / "a");
-    auto& log  = plant.install<LogCatcher>();
-    auto& walk = plant.install<Walk>();
-    ASSERT_EQ(walk.seen.size(), 1U);
-    EXPECT_DOUBLE_EQ(walk.seen[0].height, 0.05);
-    ASSERT_EQ(log.messages.size(), 1U);
-    EXPECT_EQ(log.messages[0].level, WARN);
-    EXPECT_NE(log.messages[0].text.find((fs::path("a") / "Walk.yaml").string() + ": missing"), std::string::npos)
-        << log.messages[0].text;
+    try {
+        plant.install<Walk>();
+        FAIL() << "a missing default must not load";
+    } catch (const config::Error& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "Walk.yaml: not found; looked in: " + (dir.root() / "a").string() + ", " +
+                      (dir.root() / "b").string() + " (the default layer must exist)");
+    }
 }
 
 TEST(Configuration, AnEmptySearchPathKeepsTheSingleRoot) {

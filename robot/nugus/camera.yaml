@@ -22,6 +22,7 @@ lens:
   horizontal_fov: 1.5707963267948966 # rad (90 deg)
   focal_length_px: 320.0    # px = (width / 2) / tan(horizontal_fov / 2)
   centre_offset_px: [0.0, 0.0] # px, principal point minus image centre
+  k: [0.0, 0.0]             # radial distortion terms (rendered images are undistorted)
   # vertical fov 2 atan(240 / 320) = 1.2870022175865685 rad = 73.74 deg (MuJoCo camera fovy)
 
 # the real lens (Lensation BF10M19828S118C on a FLIR BFS-U3-13Y3C), nominal datasheet numbers, not a calibration;

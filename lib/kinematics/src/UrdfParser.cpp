@@ -190,6 +190,9 @@ namespace kestrel::kinematics {
     }  // namespace
 
     RobotModel parse_urdf_string(std::string_view text, const std::string& source) {
+        if (text.size() > MAX_URDF_BYTES) {
+            throw ModelError(source + ": more than the " + std::to_string(MAX_URDF_BYTES) + " bytes a URDF may hold");
+        }
         tinyxml2::XMLDocument doc;
         if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
             throw ModelError(source + ":" + std::to_string(doc.ErrorLineNum()) +
@@ -210,6 +213,9 @@ namespace kestrel::kinematics {
             const char* ln = le->Attribute("name");
             if (ln == nullptr || *ln == '\0') {
                 throw ModelError(where(source, le, "<link>: missing attribute 'name'"));
+            }
+            if (link_ids.size() >= MAX_URDF_LINKS) {
+                throw ModelError(where(source, le, "more than " + std::to_string(MAX_URDF_LINKS) + " links"));
             }
             if (link_ids.count(ln) != 0) {
                 throw ModelError(where(source, le, "link '" + std::string(ln) + "' is defined twice"));
@@ -372,13 +378,31 @@ namespace kestrel::kinematics {
     }
 
     RobotModel parse_urdf_file(const std::filesystem::path& path) {
+        // the configuration rules: a regular file of bounded size, never a directory read as an empty document
+        std::error_code error;
+        const auto type = std::filesystem::status(path, error).type();
+        if (type == std::filesystem::file_type::not_found) {
+            throw ModelError(path.string() + ": no such file, expected a URDF file");
+        }
+        if (type == std::filesystem::file_type::directory) {
+            throw ModelError(path.string() + ": is a directory, expected a URDF file");
+        }
+        if (type != std::filesystem::file_type::regular) {
+            throw ModelError(path.string() + ": is not a regular file, expected a URDF file");
+        }
+        const auto size = std::filesystem::file_size(path, error);
+        if (error || size > MAX_URDF_BYTES) {
+            throw ModelError(path.string() + ": is " + std::to_string(size) + " bytes, more than the " +
+                             std::to_string(MAX_URDF_BYTES) + " a URDF file may hold");
+        }
         std::ifstream in(path, std::ios::binary);
         if (!in) {
-            throw ModelError(path.string() + ": cannot open URDF file (does it exist?)");
+            throw ModelError(path.string() + ": cannot open URDF file");
         }
-        std::ostringstream text;
-        text << in.rdbuf();
-        return parse_urdf_string(text.str(), path.string());
+        std::string text(static_cast<std::size_t>(size), '\0');
+        in.read(text.data(), static_cast<std::streamsize>(text.size()));
+        text.resize(static_cast<std::size_t>(in.gcount()));
+        return parse_urdf_string(text, path.string());
     }
 
 }  // namespace kestrel::kinematics

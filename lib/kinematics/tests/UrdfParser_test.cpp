@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <functional>
 #include <limits>
 
 #include <gmock/gmock.h>
@@ -225,8 +227,39 @@ namespace kestrel::kinematics {
                 parse_urdf_file("/nonexistent/robot.urdf");
                 FAIL() << "expected a ModelError";
             } catch (const ModelError& e) {
-                EXPECT_THAT(e.what(), HasSubstr("/nonexistent/robot.urdf: cannot open"));
+                EXPECT_THAT(e.what(), HasSubstr("/nonexistent/robot.urdf: no such file"));
             }
+        }
+
+        std::string urdf_error(const std::function<void()>& f) {
+            try {
+                f();
+            } catch (const ModelError& e) {
+                return e.what();
+            }
+            return "no error";
+        }
+
+        TEST(UrdfParser, AFileThatIsNotARegularFileIsNamed) {
+            const auto dir = std::filesystem::temp_directory_path() / "kestrel_urdf_dir.urdf";
+            std::filesystem::create_directories(dir);
+            EXPECT_EQ(urdf_error([&] { (void)parse_urdf_file(dir); }),
+                      dir.string() + ": is a directory, expected a URDF file");
+            std::filesystem::remove_all(dir);
+            EXPECT_EQ(urdf_error([&] { (void)parse_urdf_file(dir); }),
+                      dir.string() + ": no such file, expected a URDF file");
+            EXPECT_EQ(urdf_error([] { (void)parse_urdf_file("/dev/null"); }),
+                      "/dev/null: is not a regular file, expected a URDF file");
+        }
+
+        TEST(UrdfParser, TheLinkCountIsBounded) {
+            std::string text = "<robot name=\"many\">";
+            for (std::size_t i = 0; i <= MAX_URDF_LINKS; ++i) {
+                text += "<link name=\"l" + std::to_string(i) + "\"/>";
+            }
+            text += "</robot>";
+            EXPECT_NE(urdf_error([&] { (void)parse_urdf_string(text, "many.urdf"); }).find("more than 512 links"),
+                      std::string::npos);
         }
 
         TEST(UrdfParser, ProjectNugus) {

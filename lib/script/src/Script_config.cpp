@@ -8,6 +8,9 @@
 namespace kestrel::script {
 
     namespace {
+        constexpr std::size_t MAX_FRAMES  = 1000;  ///< a script of 1000 frames plays for minutes
+        constexpr std::size_t MAX_TARGETS = 64;    ///< more servos than any kid-size robot has
+
         /// A target as written, before its servo name is resolved (the path names it in errors).
         struct RawTarget {
             std::string servo;
@@ -32,22 +35,24 @@ namespace kestrel::script {
             if (!r.has("position")) {
                 r.fail("position", "missing (rad)");
             }
+            // torque is the one optional key: a target left out of it holds full torque (1.0)
             r.field("servo", t.servo)
                 .field("position", t.position, config::Range{-6.3, 6.3}, "rad")
                 .field("gain", t.gain, config::Range{0.0, 1.0})
-                .field("torque", t.torque, config::Range{0.0, 1.0});
+                .optional("torque", t.torque, config::Range{0.0, 1.0});
         }
         void read(config::Reader& r, RawFrame& f) {
             if (!r.has("duration")) {
                 r.fail("duration", "missing (s)");
             }
-            r.field("duration", f.duration, config::Range{0.001, 60.0}, "s").list("targets", f.targets);
+            // a frame sets each servo at most once; a script plays for at most MAX_FRAMES frames
+            r.field("duration", f.duration, config::Range{0.001, 60.0}, "s").list("targets", f.targets, MAX_TARGETS);
         }
         void read(config::Reader& r, RawScript& s) {
             if (!r.has("frames")) {
                 r.fail("frames", "missing (a script is a list of frames)");
             }
-            r.list("frames", s.frames);
+            r.list("frames", s.frames, MAX_FRAMES);
         }
 
         std::string known_names(std::span<const std::string_view> names) {

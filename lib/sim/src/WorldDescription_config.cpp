@@ -8,6 +8,10 @@
 
 namespace kestrel::sim {
 
+    namespace {
+        constexpr std::size_t MAX_ROBOTS = 24;  ///< two full teams and their substitutes
+    }                                           // namespace
+
     void read(config::Reader& r, BallDescription& b) {
         r.field("radius", b.radius, config::Range{0.01, 1.0}, "m")
             .field("mass", b.mass, config::Range{0.01, 5.0}, "kg")
@@ -38,7 +42,7 @@ namespace kestrel::sim {
         r.field("prefix", p.prefix)
             .field("team", p.team, {{"red", Team::RED}, {"blue", Team::BLUE}})
             .field("pose", p.pose, "m, m, rad")
-            .list("joints", p.joints);
+            .optional("joints", p.joints);  // left out: the robot's stand pose
         if (p.prefix.empty()) {
             r.fail("prefix", "every robot needs a non-empty name prefix");
         }
@@ -48,7 +52,7 @@ namespace kestrel::sim {
         r.object("field", w.field)
             .object("ball", w.ball)
             .field("ball_position", w.ball_position, "m")
-            .list("robots", w.robots)
+            .list("robots", w.robots, MAX_ROBOTS)
             .field("timestep", w.timestep, config::Range{0.0001, 0.02}, "s")
             .field("solver_iterations", w.solver_iterations, config::Range{1, 1000})
             .field("seed", w.seed)

@@ -32,6 +32,12 @@ namespace kestrel::visualmesh {
         const double e_a = std::abs(k - k * params_.shape.k_ratio(a, h));
         const double e_b = std::abs(k - k * params_.shape.k_ratio(b, h));
         if (e_a > params_.max_error || e_b > params_.max_error) {
+            if (meshes_.size() >= MAX_MESHES) {
+                throw std::invalid_argument("MeshSet: max_error " + std::to_string(params_.max_error) + " over " +
+                                            std::to_string(params_.min_height) + " .. " +
+                                            std::to_string(params_.max_height) + " m needs more than " +
+                                            std::to_string(MAX_MESHES) + " meshes; raise max_error");
+            }
             meshes_.try_emplace(h, MeshParams{params_.shape, h, params_.k, params_.max_distance, params_.model});
             bisect(a, h);
             bisect(h, b);

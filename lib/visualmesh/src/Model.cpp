@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <set>
@@ -120,11 +121,23 @@ namespace kestrel::visualmesh {
         if (!(m.max_height >= m.min_height) || !std::isfinite(m.max_height)) {
             return "mesh: max_height " + number(m.max_height) + " must be at least min_height " + number(m.min_height);
         }
-        if (!(m.max_error > 0.0)) {
-            return "mesh: max_error must be positive, got " + number(m.max_error);
+        // the bounds that keep the meshes a model asks for (count and points) in memory; docs/visualmesh.md
+        if (!(m.shape.radius <= MAX_MODEL_RADIUS)) {
+            return "geometry: radius must be at most " + number(MAX_MODEL_RADIUS) + " m, got " + number(m.shape.radius);
         }
-        if (!(m.max_distance > 0.0) || !std::isfinite(m.max_distance)) {
-            return "mesh: max_distance must be positive, got " + number(m.max_distance);
+        if (!(m.k <= MAX_MODEL_K)) {
+            return "geometry: intersections must be at most " + number(MAX_MODEL_K) + ", got " + number(m.k);
+        }
+        if (!(m.min_height >= MIN_MODEL_HEIGHT && m.max_height <= MAX_MODEL_HEIGHT)) {
+            return "mesh: heights must lie in " + number(MIN_MODEL_HEIGHT) + " .. " + number(MAX_MODEL_HEIGHT) +
+                   " m, got " + number(m.min_height) + " .. " + number(m.max_height);
+        }
+        if (!(m.max_error >= MIN_MODEL_ERROR) || !std::isfinite(m.max_error)) {
+            return "mesh: max_error must be at least " + number(MIN_MODEL_ERROR) + ", got " + number(m.max_error);
+        }
+        if (!(m.max_distance > 0.0) || !(m.max_distance <= MAX_MODEL_DISTANCE)) {
+            return "mesh: max_distance must be in (0, " + number(MAX_MODEL_DISTANCE) + "] m, got " +
+                   number(m.max_distance);
         }
         if (model.input_channels != 3) {
             return "input_channels: expected 3 (RGB), got " + std::to_string(model.input_channels);
@@ -302,6 +315,19 @@ namespace kestrel::visualmesh {
     }
 
     Model load_model(const std::string& path) {
+        std::error_code error;
+        const auto type = std::filesystem::status(path, error).type();
+        if (type == std::filesystem::file_type::directory) {
+            throw ModelError(path + ": is a directory, expected a model file");
+        }
+        if (type != std::filesystem::file_type::regular) {
+            throw ModelError(
+                path + (type == std::filesystem::file_type::not_found ? ": no such file" : ": is not a regular file"));
+        }
+        if (const auto size = std::filesystem::file_size(path, error); error || size > MAX_MODEL_BYTES) {
+            throw ModelError(path + ": is " + std::to_string(size) + " bytes, more than the " +
+                             std::to_string(MAX_MODEL_BYTES) + " a model file may hold");
+        }
         std::ifstream file(path, std::ios::binary);
         if (!file) {
             throw ModelError(path + ": cannot open the model file");

@@ -25,6 +25,19 @@ namespace kestrel::visualmesh::tool {
             }
         }
 
+        // an image side: a whole number of pixels, range-checked before any cast (no -2147483648 in messages)
+        int side_at(const YAML::Node& root, const std::string& key, const std::string& name) {
+            constexpr double MAX_SIDE = 16384.0;  // px
+            const double v            = number_at(root, key, name);
+            if (!(v >= 1.0 && v <= MAX_SIDE) || v != std::floor(v)) {
+                std::ostringstream s;
+                s << name << ": " << key << ": expected a whole number of pixels in 1 .. " << MAX_SIDE << ", got "
+                  << root[key].Scalar();
+                throw std::runtime_error(s.str());
+            }
+            return static_cast<int>(v);
+        }
+
         std::array<double, 2> pair_at(const YAML::Node& root, const std::string& key, const std::string& name) {
             const YAML::Node node = root[key];
             if (!node.IsSequence() || node.size() != 2) {
@@ -78,8 +91,8 @@ namespace kestrel::visualmesh::tool {
             throw std::runtime_error(name + ": projection: expected rectilinear, equidistant or equisolid, got " +
                                      projection);
         }
-        lens.width  = static_cast<int>(number_at(root, "width", name));
-        lens.height = static_cast<int>(number_at(root, "height", name));
+        lens.width  = side_at(root, "width", name);
+        lens.height = side_at(root, "height", name);
         if (root["horizontal_fov"]) {
             if (lens.projection != Projection::RECTILINEAR || root["focal_length"]) {
                 throw std::runtime_error(name +

@@ -19,7 +19,9 @@ namespace kestrel::robot {
 
     namespace {
 
-        constexpr double POSE_TOLERANCE = 1e-6;  ///< m and rad: camera.yaml's pose numbers against the URDF
+        constexpr double POSE_TOLERANCE  = 1e-6;  ///< m and rad: camera.yaml's pose numbers against the URDF
+        constexpr int MAX_IMAGE_SIDE     = 4096;  ///< px: a lens's width and height (rendered images grow with both)
+        constexpr std::size_t MAX_SERVOS = 64;    ///< rows of servos.yaml
 
         // robot.yaml: the other files and the links the simulator needs
         struct Manifest {
@@ -56,8 +58,9 @@ namespace kestrel::robot {
         };
 
         void read(config::Reader& r, Encoder& e) {
-            r.field("counts_per_revolution", e.counts_per_revolution, config::Range{2, 1 << 24})
-                .field("resolution", e.resolution, config::Range{1e-9, 1.0}, "rad")
+            // one of counts_per_revolution and resolution is enough: each follows from the other (both must agree)
+            r.optional("counts_per_revolution", e.counts_per_revolution, config::Range{2, 1 << 24})
+                .optional("resolution", e.resolution, config::Range{1e-9, 1.0}, "rad")
                 .field("zero_count", e.zero_count, config::Range{0, 1 << 24});
             const double from_counts = 2.0 * std::numbers::pi / std::max(e.counts_per_revolution, 1);
             if (e.resolution == 0.0 && e.counts_per_revolution == 0) {
@@ -112,10 +115,8 @@ namespace kestrel::robot {
         void read(config::Reader& r, ServoModel& m) {
             r.field("stall_torque", m.stall_torque, config::Range{0.0, 1e3}, "N m")
                 .field("max_velocity", m.max_velocity, config::Range{0.0, 1e3}, "rad/s");
-            if (r.has("sim")) {
-                m.sim.emplace();
-                r.object("sim", *m.sim);
-            }
+            // optional: a model the simulator never drives needs no simulated servo
+            r.optional("sim", m.sim);
         }
 
         struct ServoRow {
@@ -137,7 +138,7 @@ namespace kestrel::robot {
                 .field("model", s.model)
                 .field("lower", s.lower, "rad")
                 .field("upper", s.upper, "rad")
-                .field("mirror", s.mirror)
+                .optional("mirror", s.mirror)  // a servo without a mirror partner (a neck) leaves it out
                 .field("mirror_sign", s.mirror_sign, config::Range{-1, 1})
                 .field("bus_id", s.bus_id, config::Range{0, 253});
             for (const auto& [key, value] : {std::pair{"name", &s.name}, {"joint", &s.joint}, {"model", &s.model}}) {
@@ -170,7 +171,7 @@ namespace kestrel::robot {
                                  models.object(key, t.models[key]);
                              }
                          })
-                .list("servos", t.servos);
+                .list("servos", t.servos, MAX_SERVOS);
             if (t.encoder.resolution == 0.0) {
                 r.fail("encoder", "missing: the encoder's resolution");
             }
@@ -251,12 +252,12 @@ namespace kestrel::robot {
                     {{"rectilinear", Projection::RECTILINEAR},
                      {"equidistant", Projection::EQUIDISTANT},
                      {"equisolid", Projection::EQUISOLID}})
-                .field("width", l.width, config::Range{1, 1 << 14}, "px")
-                .field("height", l.height, config::Range{1, 1 << 14}, "px")
+                .field("width", l.width, config::Range{16, MAX_IMAGE_SIDE}, "px")
+                .field("height", l.height, config::Range{16, MAX_IMAGE_SIDE}, "px")
                 .field("horizontal_fov", l.horizontal_fov, config::Range{1e-3, 2.0 * std::numbers::pi}, "rad")
                 .field("focal_length_px", l.focal_length_px, config::Range{0.0, 1e6}, "px")
-                .field("centre_offset_px", l.centre_offset_px, "px")
-                .field("k", l.k);
+                .field("centre_offset_px", l.centre_offset_px, config::Range{-1e4, 1e4}, "px")
+                .field("k", l.k, config::Range{-1e3, 1e3});
             if (l.width == 0 || l.height == 0 || l.horizontal_fov == 0.0) {
                 r.fail("missing: width, height and horizontal_fov");
             }
@@ -300,19 +301,11 @@ namespace kestrel::robot {
 
         void read(config::Reader& r, Camera& c) {
             r.field("frame", c.frame).field("parent", c.parent);
-            if (r.has("pose_in_parent")) {
-                r.object("pose_in_parent", c.pose_in_parent.emplace());
-            }
-            if (r.has("zero_pose_in_torso")) {
-                r.object("zero_pose_in_torso", c.zero_pose_in_torso.emplace());
-            }
-            if (!r.has("lens")) {
-                r.fail("lens", "missing: the lens the simulator renders");
-            }
-            r.object("lens", c.lens);
-            if (r.has("fisheye")) {
-                r.object("fisheye", c.fisheye.emplace());
-            }
+            // the poses are optional checks against the URDF; the fisheye an optional second lens
+            r.optional("pose_in_parent", c.pose_in_parent)
+                .optional("zero_pose_in_torso", c.zero_pose_in_torso)
+                .object("lens", c.lens)
+                .optional("fisheye", c.fisheye);
             if (c.frame.empty()) {
                 r.fail("frame", "missing: the URDF link of the camera frame {c}");
             }

@@ -155,7 +155,7 @@ namespace kestrel::robot {
             EXPECT_EQ(load_error("robot.yaml", "[l_sole, r_sole]", "[l_sole, r_foot_base]"),
                       "robot.yaml: sole_links[1]: 'r_foot_base' is not a link of stilts.urdf");
             EXPECT_EQ(load_error("robot.yaml", "urdf: stilts.urdf", "urdf: walker.urdf"),
-                      "robot.yaml: urdf: walker.urdf: cannot open URDF file (does it exist?)");
+                      "robot.yaml: urdf: walker.urdf: no such file, expected a URDF file");
             // lib/kinematics' message for a broken URDF (file:line, element) under robot.yaml's urdf key
             const std::string broken =
                 load_error("stilts.urdf", "<child link=\"l_shank\"/>", "<child link=\"l_shin\"/>");

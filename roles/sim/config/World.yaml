@@ -1,11 +1,28 @@
 # The simulated world of `./b run sim`: a KidSize field, the ball on the centre mark and two NUgus robots.
 # Field keys: lib/field/data/kidsize.yaml. Lengths in m, angles in rad, times in s.
-field:
+field:                     # the Humanoid League KidSize field (lib/field/data/kidsize.yaml)
   length: 9.0
   width: 6.0
+  line_width: 0.05
+  border_strip_width: 1.0
+  centre_circle_diameter: 1.5
+  goal_area_length: 1.0
+  goal_area_width: 3.0
+  penalty_area_length: 2.0
+  penalty_area_width: 5.0
+  penalty_mark_distance: 1.5
+  mark_size: 0.1
+  goal:
+    width: 2.6
+    depth: 0.6
+    crossbar_height: 1.2
+    post_diameter: 0.1
 ball:
   radius: 0.075            # m, FIFA size 1 (0.146-0.162 m diameter)
   mass: 0.2                # kg
+  sliding_friction: 0.8    # against turf and robots
+  rolling_friction: 0.009  # m
+  spinning_friction: 0.005 # m
 ball_position: [0.0, 0.0, 0.075]
 robots:                    # joints left out: the NUgus stand pose
   - {prefix: red1_, team: red, pose: [-1.0, 0.3, 0.0]}

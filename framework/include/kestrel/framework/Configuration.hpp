@@ -48,8 +48,8 @@ namespace kestrel {
         [[nodiscard]] ConfigurationLayers layers() const;
         /// Read files from several roots instead of `layers().root`: for each file the first folder of `folders` that
         /// holds `<folder>/<file>` (the default) is the root of all that file's layers (`<folder>/<platform>/<file>`
-        /// ...); layers are never mixed across folders. When none holds it, the first folder is used (so the missing
-        /// default is reported there). An empty list (the default) means the single `layers().root`. Typical use:
+        /// ...); layers are never mixed across folders. When none holds it, binding the file is an Error naming every
+        /// folder searched. An empty list (the default) means the single `layers().root`. Typical use:
         /// each module's own config folder, e.g. `{"module/platform/Simulator/config", "module/skill/Walk/config"}`.
         void set_search_path(std::vector<std::filesystem::path> folders);
         [[nodiscard]] std::vector<std::filesystem::path> search_path() const;
@@ -57,6 +57,9 @@ namespace kestrel {
         [[nodiscard]] std::filesystem::path root_for(const std::filesystem::path& file) const;
         /// The layer files of `file` (existing or not), in order, all under root_for(file).
         [[nodiscard]] std::vector<std::filesystem::path> files_for(const std::filesystem::path& file) const;
+        /// The layer files of `file` whose default exists; otherwise throws config::Error naming `file` and every
+        /// folder searched ("Walk.yaml: not found; looked in: a, b (the default layer must exist)").
+        [[nodiscard]] std::vector<std::filesystem::path> resolve(const std::filesystem::path& file) const;
 
         /// Look at every watched file now; each watch whose files changed (content or modification time, created or
         /// removed) reloads and, if that succeeds, re-runs its reaction. Returns the number of reloads attempted.
@@ -96,21 +99,21 @@ namespace kestrel {
     };
 
     namespace detail {
-        /// Reads the layers of one file: a missing default is a warning (the struct's defaults are used); every
-        /// other problem throws config::Error naming file, key path and what was expected.
-        config::Document load_layers(const std::vector<std::filesystem::path>& files,
-                                     PowerPlant& plant,
-                                     const std::string& reactor_name);
+        /// Reads the layers of one file (`files` from ConfigurationService::files_for). The default must exist and
+        /// give every key; a missing default, a parse error or a failed check throws config::Error naming the file,
+        /// the key path and what was expected.
+        config::Document load_layers(const std::vector<std::filesystem::path>& files);
     }  // namespace detail
 
     /// The Configuration word, written with the extension hooks alone:
     /// `on<Configuration<WalkConfig>>("Walk.yaml").then([this](const WalkConfig& c) { ... })`.
     ///
     /// T is a typed config struct with a `void read(config::Reader&, T&)` found by ADL. bind() reads the layered
-    /// file (ConfigurationLayers) and runs the callback once, inline, while the reactor is being installed; a bad
-    /// file makes install() throw config::Error ("config/Walk.yaml: step.height: expected 0 .. 0.2 m, got 1.5").
-    /// When a layer file changes the callback runs again with the new merged values; a reload error is logged
-    /// (ERROR, naming file and key) and the previous values stay. get() supplies `const T&`.
+    /// file (ConfigurationLayers) and runs the callback once, inline, while the reactor is being installed; a missing
+    /// or bad file makes install() throw config::Error ("config/Walk.yaml: step.height: expected 0 .. 0.2 m, got
+    /// 1.5"). When a layer file changes the callback runs again with the new merged values; a reload that fails (the
+    /// default deleted, a parse error, a failed check) is logged (ERROR, naming file and key) and the running values
+    /// stay. get() supplies `const T&`.
     template <typename T>
     struct Configuration {
         struct State {
@@ -119,22 +122,23 @@ namespace kestrel {
         };
 
         static void bind(BindContext& ctx, const std::filesystem::path& file) {
-            auto& service = ctx.plant.template extension<ConfigurationService>();
-            auto files    = service.files_for(file);
-            State& state  = ctx.template make_state<State>();
-            state.current = std::make_shared<const T>(
-                config::read<T>(detail::load_layers(files, ctx.plant, ctx.reaction.reactor_name())));
+            auto& service      = ctx.plant.template extension<ConfigurationService>();
+            auto files         = service.resolve(file);
+            State& state       = ctx.template make_state<State>();
+            state.current      = std::make_shared<const T>(config::read<T>(detail::load_layers(files)));
             Reaction* reaction = &ctx.reaction;
             PowerPlant* plant  = &ctx.plant;
             service.watch(ctx.reaction, files, [plant, reaction, files] {
                 // reload: a bad edit is logged and the old values stay
                 std::shared_ptr<const T> next;
                 try {
-                    next = std::make_shared<const T>(
-                        config::read<T>(detail::load_layers(files, *plant, reaction->reactor_name())));
+                    next = std::make_shared<const T>(config::read<T>(detail::load_layers(files)));
                 } catch (const std::exception& e) {
                     plant->emit_log(
-                        ERROR, ERROR, reaction->reactor_name(), std::string("configuration reload: ") + e.what());
+                        ERROR,
+                        ERROR,
+                        reaction->reactor_name(),
+                        std::string("configuration reload failed, keeping the running values: ") + e.what());
                     return;
                 }
                 {

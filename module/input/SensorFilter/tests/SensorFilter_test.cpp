@@ -145,8 +145,8 @@ namespace kestrel::module::input {
         }
 
         TEST(SensorFilter, ConfigErrorsNameTheKey) {
-            const auto doc =
-                config::Document::from_string("foot_down:\n  load_up: 20\n  load_down: 10\n", "SensorFilter.yaml");
+            const auto doc = config::Document::partial_from_string("foot_down:\n  load_up: 20\n  load_down: 10\n",
+                                                                   "SensorFilter.yaml");
             try {
                 (void)config::read<SensorFilterConfig>(doc);
                 FAIL() << "no error";

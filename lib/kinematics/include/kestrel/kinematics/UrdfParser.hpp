@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -17,7 +18,13 @@ namespace kestrel::kinematics {
     /// joint whose parent or child does not exist, a link with two parents, a cycle, more than one root, an
     /// unknown joint type, a negative mass or an inertia that is not positive semi-definite, a `<collision>`
     /// without a shape, a box without a size or with a negative edge, an unparsable number.
+    /// A path that is not a regular file (a directory, a device), a file over MAX_URDF_BYTES or a robot of more than
+    /// MAX_URDF_LINKS links is a ModelError naming the path.
     RobotModel parse_urdf_file(const std::filesystem::path& path);
+
+    /// The largest URDF read (bytes) and the most links a robot may have (a humanoid has a few dozen).
+    inline constexpr std::size_t MAX_URDF_BYTES = std::size_t{16} << 20;
+    inline constexpr std::size_t MAX_URDF_LINKS = 512;
 
     /// Same as parse_urdf_file for URDF text; `source` names it in error messages.
     RobotModel parse_urdf_string(std::string_view text, const std::string& source = "<urdf string>");

@@ -24,6 +24,9 @@ namespace kestrel::visualmesh {
         MeshModel model     = MeshModel::RING6;
     };
 
+    /// The most meshes one set holds: a tighter max_error over a wider height range is an error, not unbounded memory.
+    inline constexpr std::size_t MAX_MESHES = 256;
+
     /// The set of meshes, ordered by height.
     class MeshSet {
     public:

@@ -75,6 +75,16 @@ namespace kestrel::visualmesh {
 
     /// Widest layer the engines accept (units and inputs).
     constexpr int32_t MAX_LAYER_WIDTH = 64;
+    /// The largest model file read (bytes): 1024 layers of the widest gather layer fit easily.
+    constexpr std::size_t MAX_MODEL_BYTES = std::size_t{256} << 20;
+    /// Bounds on the mesh a model asks for; validate() checks them so a model file never asks for unbounded
+    /// memory (MeshSet also bounds the number of meshes, Mesh the points of each).
+    constexpr double MAX_MODEL_RADIUS   = 5.0;    ///< m, object radius
+    constexpr double MAX_MODEL_K        = 50.0;   ///< samples across one object
+    constexpr double MIN_MODEL_HEIGHT   = 0.01;   ///< m, camera height
+    constexpr double MAX_MODEL_HEIGHT   = 10.0;   ///< m
+    constexpr double MIN_MODEL_ERROR    = 0.01;   ///< samples per object the nearest mesh may be off by
+    constexpr double MAX_MODEL_DISTANCE = 100.0;  ///< m, mesh reach
 
     /// Empty when the model is consistent (shapes chain, last layer matches the classes, geometry sane), otherwise
     /// the first problem found.

@@ -11,3 +11,5 @@ lens:
   height: 240                         # px
   horizontal_fov: 1.0471975511965976  # rad (60 deg)
   focal_length_px: 277.12812921102034 # px = 160 / tan(30 deg)
+  centre_offset_px: [0.0, 0.0]        # px
+  k: [0.0, 0.0]                       # radial distortion terms (none)

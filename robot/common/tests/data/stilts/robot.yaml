@@ -4,6 +4,8 @@
 # 320 x 240, 60 degree lens and a 10-bit encoder. It shows that another robot is a folder of files, not code.
 
 urdf: stilts.urdf
+servos: servos.yaml
+camera: camera.yaml
 # servos and camera keep their default file names (servos.yaml, camera.yaml)
 imu_link: imu_board
 foot_links: [l_foot, r_foot]
