@@ -7,4 +7,14 @@ kestrel_add_role(demo SOURCES main.cpp
          kestrel::module_input_SensorFilter kestrel::module_actuation_Servos kestrel::module_actuation_HeadIK kestrel::module_skill_Walk
          kestrel::module_skill_Kick kestrel::module_skill_Look kestrel::module_strategy_WalkToBallAndKick
          kestrel::walk_ik kestrel::walk_config kestrel::kinematics kestrel::nugus kestrel::nugus_sim kestrel::sim_render
-         kestrel::config kestrel::math)
+         kestrel::config kestrel::math kestrel::cli kestrel::process)
+
+# the demo run as a program: the whole demo (it kicks, status 0; about 1.5 s), bad command lines, short runs whose
+# headline and status say they did not kick, videos that fail
+kestrel_add_test(role_demo SOURCES tests/main_test.cpp DEPS kestrel::process)
+target_compile_definitions(test_role_demo PRIVATE KESTREL_ROLE_DEMO="$<TARGET_FILE:role_demo>")
+add_dependencies(test_role_demo role_demo)
+set_tests_properties(role_demo PROPERTIES ENVIRONMENT "${KESTREL_SIM_LSAN}")
+# the headline and status from what was measured
+kestrel_add_test(role_demo_verdict SOURCES tests/DemoVerdict_test.cpp DEPS kestrel::framework kestrel::math kestrel::message kestrel::cli)
+target_include_directories(test_role_demo_verdict PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

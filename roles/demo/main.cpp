@@ -3,16 +3,17 @@
 // goal, kicks, and prints what happened. The play is strategy/WalkToBallAndKick, which drives the Walk, Kick and
 // Look skills through the Director; they reach the simulated servos through actuation/Servos and Servo. The ball's
 // and the robot's own position come from the simulator's ground truth through GroundTruthStandIn (until vision and
-// localisation exist). `--video out.mp4` records the overview camera through ffmpeg.
+// localisation exist). `--video out.mp4` records the overview camera through ffmpeg. The headline and the exit status
+// follow what the judge measured: "kicked" (status 0) only when the ball was struck and travelled, without a fall.
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <numbers>
 #include <string>
 
 #include "DemoJudge.hpp"
+#include "DemoVerdict.hpp"
 #include "GroundTruthStandIn.hpp"
 #include "HeadIK.hpp"
 #include "Kick.hpp"
@@ -23,6 +24,7 @@
 #include "Simulator.hpp"
 #include "Walk.hpp"
 #include "WalkToBallAndKick.hpp"
+#include "kestrel/cli/Parser.hpp"
 #include "kestrel/config/Config.hpp"
 #include "kestrel/director/Behaviour.hpp"
 #include "kestrel/director/Director.hpp"
@@ -36,6 +38,7 @@
 #include "kestrel/nugus/RobotFiles.hpp"
 #include "kestrel/nugus/ServoTable.hpp"
 #include "kestrel/nugus/SimRobot.hpp"
+#include "kestrel/process/VideoEncoder.hpp"
 #include "kestrel/sim/Renderer.hpp"
 #include "kestrel/walk/LegSolver.hpp"
 #include "kestrel/walk/WalkConfig_config.hpp"
@@ -48,23 +51,33 @@ namespace kestrel::demo {
     /// The demo's root task: stand for a second, then the play; watch the ball after it.
     struct DemoTask {};
 
+    /// s, the default and the largest limit of simulated time (the play strikes the ball at about 17 s)
+    constexpr double DEFAULT_TIME_LIMIT = 120.0;
+    constexpr double MAX_TIME_LIMIT     = 600.0;
+    /// Hz, frames of the recorded video
+    constexpr double VIDEO_FPS = 25.0;
+
     /// Runs the demo through the Director: a `DemoTask` root whose provider stands (a walk at zero velocity) for 1 s
     /// and then asks strategy/WalkToBallAndKick to kick towards the goal; when that is Done it lets go of the robot
     /// and watches the ball for 4 s. What happened is measured by DemoJudge, from the simulator's truth.
     class Demo : public director::BehaviourReactor {
     public:
-        Demo(Environment env, const Eigen::Vector2d& goal, Outcome& outcome) : BehaviourReactor(std::move(env)) {
+        Demo(Environment env, const Eigen::Vector2d& goal, Outcome& outcome, PlayReport& report)
+            : BehaviourReactor(std::move(env)) {
             on<Startup>().then([this] { emit<Task>(std::make_unique<DemoTask>()); });
             on<Provide<DemoTask>, Uses<message::strategy::WalkToBallAndKick>, Every<10, Per<std::chrono::seconds>>>()
                 .then("demo",
-                      [this, goal, &outcome](
+                      [this, goal, &outcome, &report](
                           const DemoTask&, RunReason, const Uses<message::strategy::WalkToBallAndKick>& play) {
                           const double t = seconds();
-                          if (play.done && !outcome.kicked) {
-                              outcome.kicked = true;
+                          if (play.done && !report.over) {
+                              report.over    = true;
+                              report.failed  = play.failed;
+                              report.failure = play.failure;
+                              outcome.kicked = !play.failed;
                               done_at_       = t;
                           }
-                          if (outcome.kicked) {
+                          if (report.over) {
                               // the play is over: nothing drives the robot, the servos hold the kick's last frame
                               outcome.finished = t > done_at_ + 4.0;
                               if (outcome.finished) {
@@ -103,16 +116,12 @@ namespace kestrel::demo {
                 SOURCE / "module/strategy/WalkToBallAndKick/config"};
     }
 
-    int run(int argc, char** argv) {
-        std::string video;
-        for (int i = 1; i < argc; ++i) {
-            if (std::strcmp(argv[i], "--video") == 0 && i + 1 < argc) {
-                video = argv[++i];
-            } else {
-                std::cerr << "usage: demo [--video out.mp4]\n";
-                return 2;
-            }
-        }
+    struct Options {
+        std::filesystem::path video;
+        double time_limit = DEFAULT_TIME_LIMIT;
+    };
+
+    int run(const Options& options) {
         // the world: the robot 3 m from the ball, facing away from it; the opponent goal is at -x
         const Eigen::Vector2d ball(-1.0, 1.0);
         const Eigen::Vector2d goal(-4.5, 0.0);
@@ -136,17 +145,16 @@ namespace kestrel::demo {
             {"red1_", sim::Team::RED, Eigen::Vector3d(start.x(), start.y(), std::numbers::pi / 2), stand});
         w.ball_position = Eigen::Vector3d(ball.x(), ball.y(), w.ball.radius);
         sim::World world(w);
+        // the video: a failure to start is a warning now and an error after the results
         std::unique_ptr<sim::Renderer> renderer;
-        FILE* ffmpeg = nullptr;
-        if (!video.empty()) {
-            renderer              = std::make_unique<sim::Renderer>(world);
-            const std::string cmd = "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " +
-                                    std::to_string(w.overview_width) + "x" + std::to_string(w.overview_height) +
-                                    " -r 25 -i - -pix_fmt yuv420p '" + video + "'";
-            ffmpeg = popen(cmd.c_str(), "w");
-            if (ffmpeg == nullptr) {
-                std::cerr << "demo: cannot start ffmpeg for " << video << "\n";
-                return 1;
+        std::unique_ptr<process::VideoEncoder> video;
+        if (!options.video.empty()) {
+            video =
+                std::make_unique<process::VideoEncoder>(options.video, w.overview_width, w.overview_height, VIDEO_FPS);
+            if (video->ok()) {
+                renderer = std::make_unique<sim::Renderer>(world);
+            } else {
+                std::cerr << "demo: warning: " << video->error() << "; the run goes on without it\n";
             }
         }
 
@@ -157,6 +165,7 @@ namespace kestrel::demo {
         configuration.set_search_path(config_search_path());
         plant.install<ConsoleLogHandler>();
         Outcome outcome;
+        PlayReport report;
         plant.install<director::Director>();
         plant.install<module::platform::Simulator>(world, 0, nullptr);
         plant.install<module::input::SensorFilter>();
@@ -167,50 +176,63 @@ namespace kestrel::demo {
         plant.install<module::actuation::HeadIK>();
         plant.install<module::skill::Look>();
         plant.install<module::strategy::WalkToBallAndKick>();
-        plant.install<Demo>(goal, outcome);
+        plant.install<Demo>(goal, outcome, report);
         plant.install<DemoJudge>(goal, outcome);
         plant.start();
 
         module::platform::Lockstep lockstep(world);
         lockstep.add(plant);
-        int frame          = 0;
-        const double limit = 120.0;
-        while (!outcome.finished && world.time() < limit) {
+        int frame = 0;
+        while (!outcome.finished && world.time() < options.time_limit) {
             lockstep.step();
-            if (ffmpeg != nullptr && world.time() >= frame / 25.0) {
-                const sim::CameraFrame f = renderer->render_overview();
-                std::fwrite(f.rgb.data(), 1, f.rgb.size(), ffmpeg);
+            if (video && video->ok() && world.time() >= frame / VIDEO_FPS) {
+                video->write(renderer->render_overview().rgb);
                 ++frame;
             }
         }
-        if (ffmpeg != nullptr) {
-            pclose(ffmpeg);
-        }
         plant.shutdown();
 
-        std::printf("demo: %s\n",
-                    outcome.kicked ? "stood, walked to the ball, faced the goal and kicked" : "did not get to kick");
+        // the results first, whatever happened to the video
+        const Verdict verdict = judge(outcome, report, options.time_limit);
+        std::printf("demo: %s\n", verdict.headline.c_str());
         std::printf("  distance walked: %.2f m\n", outcome.walked);
         std::printf("  falls:           %d\n", outcome.falls);
         std::printf("  ball travel:     %.2f m, %.0f deg off the line to the goal centre\n",
                     outcome.ball_travel,
                     outcome.ball_aim_error * 180.0 / std::numbers::pi);
-        std::printf("  time to kick:    %.1f s until the ball was struck (simulated), total %.1f s\n",
-                    outcome.kick_time,
-                    world.time());
-        if (!video.empty()) {
-            std::printf("  video:           %s (%d frames)\n", video.c_str(), frame);
+        if (outcome.struck) {
+            std::printf("  time to kick:    %.1f s until the ball was struck (simulated), total %.1f s\n",
+                        outcome.kick_time,
+                        world.time());
+        } else {
+            std::printf("  time to kick:    the ball was not struck (simulated total %.1f s)\n", world.time());
         }
-        return outcome.kicked && outcome.struck && outcome.falls == 0 ? 0 : 1;
+        int status = verdict.status;
+        if (video && video->finish()) {
+            std::printf("  video:           %s (%d frames)\n", options.video.c_str(), video->frames());
+        } else if (video) {
+            std::fflush(stdout);
+            std::cerr << "demo: error: " << video->error() << "\n";
+            status = cli::EXIT_FAILED;
+        }
+        return status;
     }
 
 }  // namespace kestrel::demo
 
 int main(int argc, char** argv) {
-    try {
-        return kestrel::demo::run(argc, argv);
-    } catch (const std::exception& e) {
-        std::cerr << "demo: " << e.what() << "\n";
-        return 1;
-    }
+    using namespace kestrel;
+    demo::Options options;
+    cli::Parser parser("demo",
+                       "A simulated NUgus stands, walks to a ball 3 m away, faces the goal and kicks; prints what "
+                       "happened. Exit status 0 only when the ball was kicked without a fall.");
+    parser.path("--video", options.video, cli::PathKind::OUTPUT_FILE, "record the overview camera through ffmpeg");
+    parser
+        .real("--time-limit",
+              options.time_limit,
+              cli::Range{0.0, demo::MAX_TIME_LIMIT, true, false},
+              "s",
+              "simulated time after which the demo gives up")
+        .default_text("120");
+    return cli::run_main(parser, argc, argv, [&] { return demo::run(options); });
 }
