@@ -54,8 +54,12 @@ namespace kestrel::module::input {
             Run r;
             r.world = std::make_unique<sim::World>(w);
             r.plant = std::make_unique<PowerPlant>(PowerPlant::stepped());
-            r.plant->extension<ConfigurationService>().set_layers(ConfigurationLayers{
-                std::filesystem::path(KESTREL_SOURCE_DIR) / "module/input/SensorFilter/config", "", "", "", 200ms});
+            // each module's default layer from its own folder (a missing one is an error, not built-in values)
+            const std::filesystem::path source(KESTREL_SOURCE_DIR);
+            auto& configuration = r.plant->extension<ConfigurationService>();
+            configuration.set_layers(ConfigurationLayers{{}, "", "", "", 200ms});
+            configuration.set_search_path(
+                {source / "module/input/SensorFilter/config", source / "module/platform/Simulator/config"});
             r.recorder = &r.plant->install<Recorder>();
             r.plant->install<SensorFilter>();
             r.plant->install<platform::Simulator>(*r.world, 0, nullptr);
