@@ -47,6 +47,61 @@ namespace kestrel::message::input {
         behaviour::Stability stability = behaviour::Stability::UNKNOWN;
     };
 
+    /// The health of every servo, judged from the servos' own readings (input/ServoHealth); emitted when any
+    /// servo's state or reason changes.
+    struct ServoHealth {
+        enum class State : std::uint8_t {
+            OK      = 0,
+            WARNING = 1,  ///< still working, but close to a fault (hot)
+            FAULT   = 2,  ///< not doing what it is told, or not answering
+        };
+        enum class Reason : std::uint8_t {
+            NONE           = 0,
+            NO_ANSWER      = 1,  ///< `missed` consecutive reads without a status packet
+            HARDWARE_ERROR = 2,  ///< the servo reports Hardware Error Status bits (platform::dynamixel)
+            HOT            = 3,  ///< temperature over the warning threshold
+            NOT_FOLLOWING  = 4,  ///< commanded with torque but far from its goal for a while (limp, blocked)
+        };
+        struct Servo {
+            State state                 = State::OK;
+            Reason reason               = Reason::NONE;
+            std::uint8_t hardware_error = 0;    ///< platform::dynamixel bits of the last answer
+            double temperature_celsius  = 0.0;  ///< degrees C, last answer
+            int missed                  = 0;    ///< consecutive reads without an answer
+            double tracking_error       = 0.0;  ///< rad, |goal - encoder| of the latest reading
+        };
+        Clock::time_point timestamp{};  ///< of the readings it was judged from (plant clock)
+        std::vector<Servo> servos;      ///< (20) servo order
+    };
+
+    [[nodiscard]] constexpr const char* to_string(ServoHealth::State s) {
+        switch (s) {
+            case ServoHealth::State::OK:
+                return "OK";
+            case ServoHealth::State::WARNING:
+                return "WARNING";
+            case ServoHealth::State::FAULT:
+                return "FAULT";
+        }
+        return "?";
+    }
+
+    [[nodiscard]] constexpr const char* to_string(ServoHealth::Reason r) {
+        switch (r) {
+            case ServoHealth::Reason::NONE:
+                return "none";
+            case ServoHealth::Reason::NO_ANSWER:
+                return "no answer";
+            case ServoHealth::Reason::HARDWARE_ERROR:
+                return "hardware error";
+            case ServoHealth::Reason::HOT:
+                return "hot";
+            case ServoHealth::Reason::NOT_FOLLOWING:
+                return "not following its goal";
+        }
+        return "?";
+    }
+
     /// The last second or so of odometry, so a consumer can ask where the torso was when an image was taken.
     struct SensorsHistory {
         struct Sample {

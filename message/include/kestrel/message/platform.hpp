@@ -33,6 +33,32 @@ namespace kestrel::message::platform {
         std::vector<ServoTarget> targets;  ///< (n) any subset of the servos
     };
 
+    /// Bits of a Dynamixel's "Hardware Error Status" (Protocol 2.0 control table, address 70, 1 byte; ROBOTIS
+    /// e-manual, X and MX (2.0) series control tables; the same table in ROBOTIS' dynamixel_hardware_interface,
+    /// `HardwareErrorStatusTable`). Any bit set also sets the alert bit (bit 7) of the ERR byte of every status
+    /// packet the servo sends; bits 6 and 7 are unused (always 0), bit 1 is the motor hall sensor on the models that
+    /// have one.
+    namespace dynamixel {
+        inline constexpr std::uint8_t INPUT_VOLTAGE_ERROR    = 1U << 0U;  ///< input voltage out of the configured range
+        inline constexpr std::uint8_t MOTOR_HALL_ERROR       = 1U << 1U;  ///< motor hall sensor out of range
+        inline constexpr std::uint8_t OVERHEATING_ERROR      = 1U << 2U;  ///< internal temperature over its limit
+        inline constexpr std::uint8_t MOTOR_ENCODER_ERROR    = 1U << 3U;  ///< motor encoder malfunction
+        inline constexpr std::uint8_t ELECTRICAL_SHOCK_ERROR = 1U << 4U;  ///< electric shock or too little power
+        inline constexpr std::uint8_t OVERLOAD_ERROR         = 1U << 5U;  ///< persistent load over the maximum output
+        /// the factory Shutdown mask (address 63, default 52): these errors also switch the servo's torque off
+        inline constexpr std::uint8_t DEFAULT_SHUTDOWN = OVERHEATING_ERROR | ELECTRICAL_SHOCK_ERROR | OVERLOAD_ERROR;
+    }  // namespace dynamixel
+
+    /// What one servo's last status packet said, beside its position and velocity: the health a servo bus reports.
+    struct ServoStatus {
+        /// dynamixel::* bits of the Hardware Error Status (address 70) in the last status packet; 0 = no error
+        std::uint8_t hardware_error = 0;
+        double temperature_celsius  = 0.0;  ///< degrees C, Present Temperature (address 146), 1 degree resolution
+        /// consecutive reads that got no status packet (a timeout on the bus); 0 means this reading is fresh. While
+        /// it is above 0 the servo's joint position, velocity and the fields above repeat the last answered values.
+        int missed = 0;
+    };
+
     /// Raw readings of the robot's sensors at one instant, before any filtering (input to SensorFilter).
     struct RawSensors {
         Clock::time_point timestamp{};                            ///< when the readings were taken (plant clock)
@@ -43,7 +69,45 @@ namespace kestrel::message::platform {
         std::vector<double> joint_velocity;  ///< (20) rad/s, servo order
         /// (8) N, foot touch/pressure zones: left front-left, front-right, back-left, back-right, then right the same
         std::array<double, 8> foot_touch{};
+        /// (20) servo order: each servo's error flags, temperature and missed reads; empty when the platform reports
+        /// no servo status
+        std::vector<ServoStatus> servo_status;
     };
+
+    /// Simulator only, for tests and evaluation: a fault of one simulated servo, from `at` on.
+    struct InjectServoFault {
+        enum class Kind : std::uint8_t {
+            NONE      = 0,       ///< clear the servo's fault: it answers, has torque and is at ambient temperature
+            NO_ANSWER = 1,       ///< no status packet any more (the reading repeats, `missed` counts); it gets no
+                                 ///< writes either (a cut bus line), so it holds its last goal
+            TORQUE_OFF  = 2,     ///< Torque Enable 0: limp whatever it is told, still answering, no error bit
+            OVERHEATING = 3,     ///< heats up at `heating_rate`; its torque limit falls from the platform's derating
+                                 ///< temperature; at the temperature limit OVERHEATING_ERROR is set and, as the
+                                 ///< default Shutdown mask says, the torque goes off
+            HARDWARE_ERROR = 4,  ///< reports `hardware_error` at once; torque off if a bit is in DEFAULT_SHUTDOWN
+        };
+        int servo = 0;                      ///< servo index (ServoID)
+        Kind kind = Kind::NONE;             ///< what goes wrong
+        Clock::time_point at{};             ///< when it starts (plant clock); a time already past: at the next reading
+        double heating_rate         = 5.0;  ///< degrees C per s, OVERHEATING only, > 0
+        std::uint8_t hardware_error = 0;    ///< dynamixel::* bits, HARDWARE_ERROR only
+    };
+
+    [[nodiscard]] constexpr const char* to_string(InjectServoFault::Kind k) {
+        switch (k) {
+            case InjectServoFault::Kind::NONE:
+                return "NONE";
+            case InjectServoFault::Kind::NO_ANSWER:
+                return "NO_ANSWER";
+            case InjectServoFault::Kind::TORQUE_OFF:
+                return "TORQUE_OFF";
+            case InjectServoFault::Kind::OVERHEATING:
+                return "OVERHEATING";
+            case InjectServoFault::Kind::HARDWARE_ERROR:
+                return "HARDWARE_ERROR";
+        }
+        return "?";
+    }
 
     /// One camera image, as a real camera module delivers it: pixels, the lens, and where the camera was at exposure
     /// as the robot itself knows it (its encoders and its odometry), never the simulator's truth. Pixel (i, j) is

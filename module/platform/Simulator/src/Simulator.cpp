@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include "Lockstep.hpp"
+#include "ServoBus.hpp"
 #include "kestrel/config/Config.hpp"
 #include "kestrel/framework/Configuration.hpp"
 #include "kestrel/kinematics/ForwardKinematics.hpp"
@@ -20,6 +21,7 @@ namespace kestrel::module::platform {
     using message::platform::CameraGroundTruth;
     using message::platform::GroundTruth;
     using message::platform::Image;
+    using message::platform::InjectServoFault;
     using message::platform::RawSensors;
     using message::platform::ServoTargets;
 
@@ -28,7 +30,8 @@ namespace kestrel::module::platform {
             .field("camera_period", c.camera_period, config::Range{0.0, 10.0}, "s")
             .field("labels", c.labels)
             .field("depth", c.depth)
-            .field("ground_truth", c.ground_truth);
+            .field("ground_truth", c.ground_truth)
+            .object("servo_bus", c.servo_bus);
     }
 
     namespace {
@@ -54,7 +57,8 @@ namespace kestrel::module::platform {
               data(model),
               q(model.neutral_configuration()),
               torso(0),
-              camera(model.link_index(w.description().robot.camera_link)) {}
+              camera(model.link_index(w.description().robot.camera_link)),
+              bus(w.servo_count(), ServoBusConfig{}) {}
         sim::World& world;
         int robot;
         sim::Renderer* renderer;
@@ -68,6 +72,7 @@ namespace kestrel::module::platform {
         int torso;                     ///< the root link
         int camera;                    ///< the camera link
         std::vector<double> encoders;  ///< rad, servo order: the last reading the sensors reaction reported
+        ServoBus bus;                  ///< the servos' faults between the commands, the world and the readings
     };
 
     Simulator::Simulator(Environment environment, sim::World& world, int robot, sim::Renderer* renderer)
@@ -81,6 +86,7 @@ namespace kestrel::module::platform {
         on<Configuration<SimulatorConfig>>("Simulator.yaml").then("configure", [state](const SimulatorConfig& c) {
             const std::lock_guard lock(state->mutex);
             state->config = c;
+            state->bus.set_config(c.servo_bus);
         });
         const auto period = [](double seconds) {
             return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
@@ -99,8 +105,29 @@ namespace kestrel::module::platform {
                               "); target ignored");
                     continue;
                 }
-                state->world.set_servo(state->robot, t.id, sim::ServoTarget{t.position, t.gain, t.torque_enabled});
+                // the bus decides what reaches the servo (nothing when it is silent, limp when its torque is off)
+                if (auto target = state->bus.command(t.id, sim::ServoTarget{t.position, t.gain, t.torque_enabled})) {
+                    state->world.set_servo(state->robot, t.id, *target);
+                }
             }
+        });
+
+        // faults for the simulated servos, for tests and evaluation
+        on<Trigger<InjectServoFault>>().then("inject servo fault", [this, state](const InjectServoFault& fault) {
+            const std::lock_guard lock(state->mutex);
+            try {
+                state->bus.inject(fault);
+            } catch (const std::invalid_argument& e) {
+                log<ERROR>(e.what(), "; fault ignored");
+                return;
+            }
+            log<INFO>("servo",
+                      fault.servo,
+                      "fault",
+                      message::platform::to_string(fault.kind),
+                      "from",
+                      std::chrono::duration<double>(fault.at.time_since_epoch()).count(),
+                      "s");
         });
 
         // sensors (and ground truth) at the sensor rate, stamped with the plant clock = physics time
@@ -109,14 +136,19 @@ namespace kestrel::module::platform {
             std::unique_ptr<GroundTruth> truth;
             {
                 const std::lock_guard lock(state->mutex);
-                const sim::RawSensors s = state->world.read_sensors(state->robot);
-                raw->timestamp          = Lockstep::to_clock(s.time);
-                raw->accelerometer      = s.accelerometer;
-                raw->gyroscope          = s.gyroscope;
-                raw->joint_position     = s.joint_position;
-                raw->joint_velocity     = s.joint_velocity;
-                raw->foot_touch         = s.foot_touch;
-                state->encoders         = s.joint_position;
+                sim::RawSensors s = state->world.read_sensors(state->robot);
+                raw->timestamp    = Lockstep::to_clock(s.time);
+                // the servo faults due now act, and the readings are what the bus got
+                for (const auto& [id, target] : state->bus.update(raw->timestamp)) {
+                    state->world.set_servo(state->robot, id, target);
+                }
+                raw->servo_status   = state->bus.read(s.joint_position, s.joint_velocity);
+                raw->accelerometer  = s.accelerometer;
+                raw->gyroscope      = s.gyroscope;
+                raw->joint_position = s.joint_position;
+                raw->joint_velocity = s.joint_velocity;
+                raw->foot_touch     = s.foot_touch;
+                state->encoders     = s.joint_position;
                 if (state->config.ground_truth) {
                     truth            = std::make_unique<GroundTruth>();
                     truth->timestamp = raw->timestamp;

@@ -3,6 +3,7 @@
 
 #include <memory>
 
+#include "ServoBus.hpp"
 #include "kestrel/framework/Reactor.hpp"
 #include "kestrel/sim/Renderer.hpp"
 #include "kestrel/sim/World.hpp"
@@ -20,9 +21,14 @@ namespace kestrel::module::platform {
     /// which goes out in messages of its own (GroundTruth, CameraGroundTruth) that only evaluation code and stand-ins
     /// read.
     ///
-    /// Consumes: message::platform::ServoTargets (Trigger) -> sim::World::set_servo;
+    /// Servo faults (message::platform::InjectServoFault, for tests and evaluation) act between the commands, the
+    /// world and the readings through a ServoBus: a silent servo, torque off, overheating with derating, hardware
+    /// error bits as a Dynamixel reports them.
+    ///
+    /// Consumes: message::platform::ServoTargets (Trigger) -> ServoBus -> sim::World::set_servo;
+    ///           message::platform::InjectServoFault (Trigger);
     ///           message::input::SensorsHistory (Optional, the odometry for Image::Hcw)
-    /// Emits:    message::platform::RawSensors every sensor_period,
+    /// Emits:    message::platform::RawSensors every sensor_period (with each servo's ServoStatus),
     ///           message::platform::GroundTruth with it (ground_truth: true),
     ///           message::platform::Image of the head camera every camera_period (when a Renderer is given), and
     ///           message::platform::CameraGroundTruth with it (labels, depth, true pose; ground_truth: true)
@@ -45,6 +51,7 @@ namespace kestrel::module::platform {
         bool labels          = false;       ///< render labels into CameraGroundTruth
         bool depth           = false;       ///< render depth into CameraGroundTruth
         bool ground_truth    = true;        ///< emit GroundTruth with RawSensors, CameraGroundTruth with Image
+        ServoBusConfig servo_bus{};         ///< the simulated servos' temperature model
     };
     void read(config::Reader& reader, SimulatorConfig& config);
 

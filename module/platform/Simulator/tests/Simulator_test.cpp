@@ -169,6 +169,34 @@ namespace kestrel::module::platform {
             EXPECT_GT(r.controller->truth.back().Hft.translation().z(), 0.4);  // still standing
         }
 
+        TEST(Simulator, AnInjectedFaultReachesTheServoAndTheReadings) {
+            auto r = start({CONFIG}, false, false);
+            // the head yaw stops answering at 0.1 s, before the controller turns it (0.2 s); servo 25 does not exist
+            auto silent   = std::make_unique<message::platform::InjectServoFault>();
+            silent->servo = 18;
+            silent->kind  = message::platform::InjectServoFault::Kind::NO_ANSWER;
+            silent->at    = Clock::time_point(100ms);
+            r.plant->emit(std::move(silent));
+            auto nobody   = std::make_unique<message::platform::InjectServoFault>();
+            nobody->servo = 25;
+            nobody->kind  = message::platform::InjectServoFault::Kind::TORQUE_OFF;
+            r.plant->emit(std::move(nobody));
+            Lockstep lockstep(*r.world);
+            lockstep.add(*r.plant);
+            lockstep.run_for(1.0);
+            const auto& sensors = r.controller->sensors;
+            ASSERT_EQ(sensors.size(), 99U);  // 0.01 .. 0.99 s
+            ASSERT_EQ(sensors.back().servo_status.size(), 20U);
+            // answering until 0.09 s, then a timeout at every read from 0.1 s on, the last answer repeated
+            EXPECT_EQ(sensors[8].servo_status[18].missed, 0);
+            EXPECT_EQ(sensors.back().servo_status[18].missed, 90);
+            EXPECT_EQ(sensors.back().joint_position[18], sensors[8].joint_position[18]);
+            EXPECT_EQ(sensors.back().servo_status[19].missed, 0);
+            EXPECT_DOUBLE_EQ(sensors.back().servo_status[19].temperature_celsius, 40.0);
+            // the 0.6 rad goal never reached the servo: the head did not turn
+            EXPECT_NEAR(r.world->joint_positions(0)[18], 0.0, 0.02);
+        }
+
         TEST(Simulator, TorqueOffFalls) {
             auto r = start({CONFIG}, true, false);
             Lockstep lockstep(*r.world);
