@@ -115,7 +115,7 @@ namespace kestrel::cli {
         return *this;
     }
 
-    Parser& Parser::real(std::string name, double& target, Range range, std::string unit, std::string help) {
+    Parser& Parser::real(std::string name, double& target, Range range, const std::string& unit, std::string help) {
         const std::string expected = expected_real(range, unit);
         return add(std::move(name),
                    "X",
@@ -126,7 +126,7 @@ namespace kestrel::cli {
     }
 
     Parser& Parser::real(
-        std::string name, std::optional<double>& target, Range range, std::string unit, std::string help) {
+        std::string name, std::optional<double>& target, Range range, const std::string& unit, std::string help) {
         const std::string expected = expected_real(range, unit);
         return add(std::move(name),
                    "X",
@@ -136,7 +136,7 @@ namespace kestrel::cli {
                    [&target, range, unit](std::string_view v) { target = parse_real(v, range, unit); });
     }
 
-    Parser& Parser::text(std::string name, std::string& target, std::string metavar, std::string help) {
+    Parser& Parser::text(std::string name, std::string& target, const std::string& metavar, std::string help) {
         const std::string expected = "a non-empty " + metavar;
         return add(std::move(name), metavar, std::move(help), expected, true, [&target, expected](std::string_view v) {
             if (v.empty()) {
@@ -293,8 +293,9 @@ namespace kestrel::cli {
                 } else if (i + 1 >= args.size()) {
                     throw UsageError(key + ": needs a value (" + o->expected + ")");
                 } else if (args[i + 1].rfind("--", 0) == 0) {
-                    throw UsageError(key + ": needs a value (" + o->expected + "), got option '" + args[i + 1] +
-                                     "' (write " + key + "=" + args[i + 1] + " for a value that starts with --)");
+                    std::string message = key + ": needs a value (" + o->expected + "), got option '";
+                    message.append(args[i + 1]).append("' (write ").append(key).append("=").append(args[i + 1]);
+                    throw UsageError(message.append(" for a value that starts with --)"));
                 } else {
                     assign(*o, args[++i]);
                 }

@@ -85,7 +85,7 @@ namespace {
     void refuse(const cli::Parser& p, const std::vector<std::string>& names, const std::string& mode) {
         for (const auto& n : names) {
             if (p.given(n)) {
-                throw cli::UsageError(n + ": not used " + mode);
+                throw cli::UsageError(std::string(n).append(": not used ").append(mode));
             }
         }
     }

@@ -74,38 +74,38 @@ namespace kestrel::cli {
         Parser(std::string tool, std::string summary);
 
         /// A real number in `range`, in `unit` (SI, named in the help and in errors).
-        Parser& real(std::string name, double& target, Range range, std::string unit, std::string help);
+        Parser& real(std::string name, double& target, Range range, const std::string& unit, std::string help);
         /// A real number that may be left out (then `target` stays empty).
-        Parser& real(std::string name, std::optional<double>& target, Range range, std::string unit, std::string help);
+        Parser& real(
+            std::string name, std::optional<double>& target, Range range, const std::string& unit, std::string help);
 
         /// An integer in [min, max].
         template <typename T>
-        Parser& integer(std::string name, T& target, T min, T max, std::string help) {
+        Parser& integer(const std::string& name, T& target, T min, T max, const std::string& help) {
             static_assert(std::is_integral_v<T>);
             const std::string expected = "an integer in " + std::to_string(min) + ".." + std::to_string(max);
             const std::string bounds   = ", " + std::to_string(min) + ".." + std::to_string(max);
-            return add(
-                std::move(name),
-                "N",
-                std::move(help) + bounds,
-                expected,
-                true,
-                [&target, min, max](std::string_view v) { target = static_cast<T>(parse_integer(v, min, max)); });
+            return add(name, "N", help + bounds, expected, true, [&target, min, max](std::string_view v) {
+                target = static_cast<T>(parse_integer(v, min, max));
+            });
         }
 
         /// One of `choices`, given by its word.
         template <typename T>
-        Parser& choice(std::string name, T& target, std::vector<std::pair<std::string, T>> choices, std::string help) {
+        Parser& choice(const std::string& name,
+                       T& target,
+                       std::vector<std::pair<std::string, T>> choices,
+                       const std::string& help) {
             std::string words;
             for (const auto& c : choices) {
                 words += (words.empty() ? "" : "|") + c.first;
             }
-            return add(std::move(name),
+            return add(name,
                        words,
-                       std::move(help),
+                       help,
                        "one of " + words,
                        true,
-                       [&target, choices, words](std::string_view v) {
+                       [&target, choices = std::move(choices), words](std::string_view v) {
                            for (const auto& c : choices) {
                                if (c.first == v) {
                                    target = c.second;
@@ -117,7 +117,7 @@ namespace kestrel::cli {
         }
 
         /// Non-empty text.
-        Parser& text(std::string name, std::string& target, std::string metavar, std::string help);
+        Parser& text(std::string name, std::string& target, const std::string& metavar, std::string help);
         /// A path of the given kind (checked now, against the file system).
         Parser& path(std::string name, std::filesystem::path& target, PathKind kind, std::string help);
         /// A flag: true when given.
