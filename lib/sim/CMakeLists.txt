@@ -3,7 +3,7 @@
 # and headless rendering through OSMesa.
 # It knows no particular robot: a sim::RobotSpec is data, read from a robot folder by robot/common (kestrel::robot).
 kestrel_add_library(sim
-    SOURCES src/Mjcf.cpp src/World.cpp
+    SOURCES src/Mjcf.cpp src/Mujoco.cpp src/World.cpp
     PUBLIC kestrel::field kestrel::visualmesh_lens kestrel::kinematics Eigen3::Eigen
     PRIVATE mujoco::mujoco)
 
@@ -16,6 +16,7 @@ kestrel_add_library(sim_render
 
 # the tests simulate the NUgus, read from robot/nugus by robot/common's loader (tests/TestRobot.hpp)
 kestrel_add_test(sim_mjcf SOURCES tests/Mjcf_test.cpp DEPS kestrel::sim kestrel::nugus_sim kestrel::robot mujoco::mujoco)
+kestrel_add_test(sim_mujoco SOURCES tests/Mujoco_test.cpp DEPS kestrel::sim mujoco::mujoco)
 kestrel_add_test(sim_world SOURCES tests/World_test.cpp DEPS kestrel::sim kestrel::nugus_sim kestrel::robot)
 kestrel_add_test(sim_renderer SOURCES tests/Renderer_test.cpp DEPS kestrel::sim_render kestrel::nugus_sim kestrel::robot)
 kestrel_add_test(sim_png SOURCES tests/Png_test.cpp DEPS kestrel::sim_render PNG::PNG)

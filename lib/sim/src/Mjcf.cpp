@@ -7,6 +7,7 @@
 #include <numbers>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include <Eigen/Geometry>
 
@@ -27,6 +28,61 @@ namespace kestrel::sim {
                 return *this;
             }
         };
+
+        // a string as an XML attribute value: every character that could end or change it escaped
+        std::string esc(std::string_view text) {
+            std::string out;
+            out.reserve(text.size());
+            for (const char c : text) {
+                switch (c) {
+                    case '&':
+                        out += "&amp;";
+                        break;
+                    case '<':
+                        out += "&lt;";
+                        break;
+                    case '>':
+                        out += "&gt;";
+                        break;
+                    case '"':
+                        out += "&quot;";
+                        break;
+                    case '\'':
+                        out += "&apos;";
+                        break;
+                    default:
+                        out += c;
+                }
+            }
+            return out;
+        }
+
+        // names reach MuJoCo through XML, which turns control characters into spaces (or refuses them), so a
+        // lookup by the name would fail later; refuse them here, naming where the name came from
+        void check_name(const std::string& name, const std::string& where) {
+            for (const char c : name) {
+                const auto u = static_cast<unsigned char>(c);
+                if (u < 0x20 || u == 0x7f) {
+                    std::string shown;
+                    for (const char d : name) {
+                        const auto v = static_cast<unsigned char>(d);
+                        shown += (v < 0x20 || v == 0x7f)
+                                     ? std::string("\\x") + "0123456789abcdef"[v >> 4] + "0123456789abcdef"[v & 15]
+                                     : std::string(1, d);
+                    }
+                    throw Error(where + " '" + shown + "': names must not hold control characters");
+                }
+            }
+        }
+
+        // depth of a link in the tree (the root is 0)
+        int depth_of(const kinematics::RobotModel& model, int link) {
+            int depth = 0;
+            for (int l = link; model.link(l).parent >= 0; l = model.link(l).parent) {
+                ++depth;
+            }
+            return depth;
+        }
 
         std::string vec(const Eigen::Vector3d& v) {
             std::ostringstream o;
@@ -61,7 +117,8 @@ namespace kestrel::sim {
                 }
                 return CONTACT_FLOOR | CONTACT_BALL | CONTACT_GOAL | others;
             }
-            std::string name(const std::string& n) const { return placement.prefix + n; }
+            /// the prefixed name, escaped for an attribute value
+            std::string name(const std::string& n) const { return esc(placement.prefix + n); }
 
             const ServoSpec* servo(const std::string& joint) const {
                 for (const auto& s : spec.servos) {
@@ -238,10 +295,19 @@ namespace kestrel::sim {
 
     }  // namespace
 
+    double field_texel(const field::FieldModel& model) {
+        // FIELD_TEXEL, or coarser where the ground would need more texels than the bounds allow
+        const Eigen::Vector2d half = model.ground_half_extents();
+        const double side          = 2.0 * std::max(half.x(), half.y()) / MAX_FIELD_TEXTURE_SIDE;
+        const double area          = std::sqrt(4.0 * half.x() * half.y() / static_cast<double>(MAX_FIELD_TEXELS));
+        return std::max({FIELD_TEXEL, side * (1.0 + 1e-9), area * (1.0 + 1e-9)});
+    }
+
     std::vector<std::uint8_t> field_texture(const field::FieldModel& model) {
         const Eigen::Vector2d half = model.ground_half_extents();
-        const int width            = static_cast<int>(std::lround(2.0 * half.x() / FIELD_TEXEL));
-        const int height           = static_cast<int>(std::lround(2.0 * half.y() / FIELD_TEXEL));
+        const double texel         = field_texel(model);
+        const int width            = std::max(1, static_cast<int>(std::lround(2.0 * half.x() / texel)));
+        const int height           = std::max(1, static_cast<int>(std::lround(2.0 * half.y() / texel)));
         std::vector<std::uint8_t> tex(8 + 3 * static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
         std::memcpy(tex.data(), &width, 4);
         std::memcpy(tex.data() + 4, &height, 4);
@@ -251,13 +317,13 @@ namespace kestrel::sim {
         const double half_line      = model.description().line_width / 2.0;
         std::vector<float> coverage(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0.0F);
         auto texel_centre = [&](int col, int row) {
-            return Eigen::Vector2d(-half.x() + (col + 0.5) * FIELD_TEXEL, half.y() - (row + 0.5) * FIELD_TEXEL);
+            return Eigen::Vector2d(-half.x() + (col + 0.5) * texel, half.y() - (row + 0.5) * texel);
         };
         auto paint = [&](double x0, double y0, double x1, double y1, const auto& distance_to) {
-            const int c0 = std::max(0, static_cast<int>(std::floor((x0 + half.x()) / FIELD_TEXEL)) - 1);
-            const int c1 = std::min(width - 1, static_cast<int>(std::ceil((x1 + half.x()) / FIELD_TEXEL)) + 1);
-            const int r0 = std::max(0, static_cast<int>(std::floor((half.y() - y1) / FIELD_TEXEL)) - 1);
-            const int r1 = std::min(height - 1, static_cast<int>(std::ceil((half.y() - y0) / FIELD_TEXEL)) + 1);
+            const int c0 = std::max(0, static_cast<int>(std::floor((x0 + half.x()) / texel)) - 1);
+            const int c1 = std::min(width - 1, static_cast<int>(std::ceil((x1 + half.x()) / texel)) + 1);
+            const int r0 = std::max(0, static_cast<int>(std::floor((half.y() - y1) / texel)) - 1);
+            const int r1 = std::min(height - 1, static_cast<int>(std::ceil((half.y() - y0) / texel)) + 1);
             for (int r = r0; r <= r1; ++r) {
                 for (int c = c0; c <= c1; ++c) {
                     auto& cov = coverage[static_cast<std::size_t>(r) * static_cast<std::size_t>(width) +
@@ -270,7 +336,7 @@ namespace kestrel::sim {
                     for (int sy = 0; sy < 4; ++sy) {
                         for (int sx = 0; sx < 4; ++sx) {
                             const Eigen::Vector2d p =
-                                centre + FIELD_TEXEL * Eigen::Vector2d((sx - 1.5) / 4.0, (sy - 1.5) / 4.0);
+                                centre + texel * Eigen::Vector2d((sx - 1.5) / 4.0, (sy - 1.5) / 4.0);
                             inside += distance_to(p) <= half_line ? 1 : 0;
                         }
                     }
@@ -328,10 +394,27 @@ namespace kestrel::sim {
         if (!(world.ball.radius > 0.0 && world.ball.mass > 0.0)) {
             throw Error("world.ball: radius and mass must be positive");
         }
+        if (world.overview_width < 1 || world.overview_height < 1 || world.overview_width > MAX_IMAGE_SIDE ||
+            world.overview_height > MAX_IMAGE_SIDE) {
+            throw Error("world.overview_width x overview_height: expected 1 to " + std::to_string(MAX_IMAGE_SIDE) +
+                        " px each, got " + std::to_string(world.overview_width) + " x " +
+                        std::to_string(world.overview_height));
+        }
+        if (!world.ball_position.allFinite()) {
+            throw Error("world.ball_position: expected finite coordinates");
+        }
+        if (!(world.solver_iterations >= 1 && world.solver_iterations <= 1000)) {
+            throw Error("world.solver_iterations: expected 1 to 1000, got " + std::to_string(world.solver_iterations));
+        }
         std::set<std::string> prefixes;
-        for (const auto& r : world.robots) {
+        for (std::size_t i = 0; i < world.robots.size(); ++i) {
+            const auto& r = world.robots[i];
+            check_name(r.prefix, "world.robots[" + std::to_string(i) + "].prefix");
             if (r.prefix.empty() || !prefixes.insert(r.prefix).second) {
                 throw Error("world.robots: prefix '" + r.prefix + "' is empty or used twice");
+            }
+            if (!r.pose.allFinite()) {
+                throw Error("world.robots[" + r.prefix + "].pose: expected finite x, y and yaw");
             }
             if (!r.joints.empty() && r.joints.size() != world.robot.servos.size()) {
                 throw Error("world.robots[" + r.prefix + "].joints: expected " +
@@ -348,6 +431,10 @@ namespace kestrel::sim {
                 throw Error("world.robot.lens: " + err);
             }
             const auto& lens = world.robot.lens;
+            if (lens.width > MAX_IMAGE_SIDE || lens.height > MAX_IMAGE_SIDE) {
+                throw Error("world.robot.lens: at most " + std::to_string(MAX_IMAGE_SIDE) + " px a side, got " +
+                            std::to_string(lens.width) + " x " + std::to_string(lens.height));
+            }
             if (lens.projection != visualmesh::Projection::RECTILINEAR || lens.k[0] != 0.0 || lens.k[1] != 0.0 ||
                 lens.centre[0] != 0.0 || lens.centre[1] != 0.0) {
                 throw Error(
@@ -358,6 +445,33 @@ namespace kestrel::sim {
                 throw Error("world.robot: the robot has no model (was a RobotSpec loaded?)");
             }
             const kinematics::RobotModel& robot_model = *world.robot.model;
+            // MuJoCo's XML reader nests at most 100 elements deep, and every link is a body inside its parent
+            if (robot_model.n_links() > MAX_ROBOT_LINKS ||
+                static_cast<int>(world.robot.servos.size()) > MAX_ROBOT_LINKS) {
+                throw Error(robot_model.source() + ": " + std::to_string(robot_model.n_links()) + " links and " +
+                            std::to_string(world.robot.servos.size()) + " servos; the simulator takes at most " +
+                            std::to_string(MAX_ROBOT_LINKS) + " of each");
+            }
+            for (int l = 0; l < robot_model.n_links(); ++l) {
+                const auto& link = robot_model.link(l);
+                check_name(link.name, robot_model.source() + ": link");
+                check_name(link.joint_name, robot_model.source() + ": joint");
+                if (depth_of(robot_model, l) > MAX_ROBOT_DEPTH) {
+                    throw Error(robot_model.source() + ": link '" + link.name + "' is " +
+                                std::to_string(depth_of(robot_model, l)) +
+                                " joints below the root; the simulator takes at most " +
+                                std::to_string(MAX_ROBOT_DEPTH));
+                }
+            }
+            for (const auto& s : world.robot.servos) {
+                check_name(s.name, robot_model.source() + ": servo");
+                if (!std::isfinite(s.lower) || !std::isfinite(s.upper) || !std::isfinite(s.parameters.kp) ||
+                    !std::isfinite(s.parameters.kd) || !std::isfinite(s.parameters.force_limit) ||
+                    !std::isfinite(s.parameters.armature) || !std::isfinite(s.parameters.damping) ||
+                    !std::isfinite(s.parameters.frictionloss)) {
+                    throw Error(robot_model.source() + ": servo " + s.name + ": range and parameters must be finite");
+                }
+            }
             for (const auto& s : world.robot.servos) {
                 if (!robot_model.find_joint_link(s.joint)) {
                     throw Error(robot_model.source() + ": servo " + s.name + " drives joint '" + s.joint +
@@ -458,18 +572,19 @@ namespace kestrel::sim {
             for (const auto& p : world.robots) {
                 for (const auto& s : world.robot.servos) {
                     const auto& q = s.parameters;
-                    xml << "    <general name=\"" << p.prefix << s.name << "\" joint=\"" << p.prefix << s.joint
+                    xml << "    <general name=\"" << esc(p.prefix + s.name) << "\" joint=\"" << esc(p.prefix + s.joint)
                         << "\" gainprm=\"" << q.kp << "\" biastype=\"affine\" biasprm=\"0 " << -q.kp << ' ' << -q.kd
                         << "\" forcerange=\"" << -q.force_limit << ' ' << q.force_limit << "\"/>\n";
                 }
             }
             xml << "  </actuator>\n  <sensor>\n";
             for (const auto& p : world.robots) {
-                xml << "    <accelerometer name=\"" << p.prefix << "accelerometer\" site=\"" << p.prefix << "imu\"/>\n"
-                    << "    <gyro name=\"" << p.prefix << "gyro\" site=\"" << p.prefix << "imu\"/>\n";
+                const std::string prefix = esc(p.prefix);
+                xml << "    <accelerometer name=\"" << prefix << "accelerometer\" site=\"" << prefix << "imu\"/>\n"
+                    << "    <gyro name=\"" << prefix << "gyro\" site=\"" << prefix << "imu\"/>\n";
                 for (const char* foot : {"left_foot_", "right_foot_"}) {
                     for (const char* corner : {"fl", "fr", "bl", "br"}) {
-                        xml << "    <touch name=\"" << p.prefix << foot << corner << "\" site=\"" << p.prefix << foot
+                        xml << "    <touch name=\"" << prefix << foot << corner << "\" site=\"" << prefix << foot
                             << corner << "\"/>\n";
                     }
                 }

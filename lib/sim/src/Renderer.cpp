@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "kestrel/sim/Renderer.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -9,6 +10,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include "Mujoco.hpp"
 #include "kestrel/sim/Error.hpp"
 #include "kestrel/sim/Mjcf.hpp"
 
@@ -22,13 +24,15 @@ namespace kestrel::sim {
             explicit LineGrid(const field::FieldModel& model) : model_(model) {
                 const Eigen::Vector2d half = model.ground_half_extents();
                 origin_                    = -half;
-                cols_                      = static_cast<int>(std::ceil(2.0 * half.x() / CELL));
-                rows_                      = static_cast<int>(std::ceil(2.0 * half.y() / CELL));
+                // 0.25 m cells, larger on a ground so big that they would be more than MAX_CELLS
+                cell_ = std::max(0.25, std::sqrt(4.0 * half.x() * half.y() / MAX_CELLS) * (1.0 + 1e-9));
+                cols_ = static_cast<int>(std::ceil(2.0 * half.x() / cell_));
+                rows_ = static_cast<int>(std::ceil(2.0 * half.y() / cell_));
                 cells_.resize(static_cast<std::size_t>(cols_) * rows_);
-                const double reach = CELL * std::sqrt(0.5) + model.description().line_width / 2.0;
+                const double reach = cell_ * std::sqrt(0.5) + model.description().line_width / 2.0;
                 for (int r = 0; r < rows_; ++r) {
                     for (int c = 0; c < cols_; ++c) {
-                        const Eigen::Vector2d centre = origin_ + CELL * Eigen::Vector2d(c + 0.5, r + 0.5);
+                        const Eigen::Vector2d centre = origin_ + cell_ * Eigen::Vector2d(c + 0.5, r + 0.5);
                         auto& cell                   = cells_[static_cast<std::size_t>(r) * cols_ + c];
                         for (std::size_t s = 0; s < model.segments().size(); ++s) {
                             if (field::distance(model.segments()[s], centre) <= reach) {
@@ -46,8 +50,13 @@ namespace kestrel::sim {
 
             // exactly FieldModel::on_line, testing only the primitives near the point
             bool on_line(const Eigen::Vector2d& p) const {
-                const int c = static_cast<int>(std::floor((p.x() - origin_.x()) / CELL));
-                const int r = static_cast<int>(std::floor((p.y() - origin_.y()) / CELL));
+                const double cx = std::floor((p.x() - origin_.x()) / cell_);
+                const double cy = std::floor((p.y() - origin_.y()) / cell_);
+                if (!(cx >= 0.0 && cy >= 0.0 && cx < cols_ && cy < rows_)) {
+                    return false;  // off the ground (or a ray that meets it at infinity)
+                }
+                const int c = static_cast<int>(cx);
+                const int r = static_cast<int>(cy);
                 if (c < 0 || r < 0 || c >= cols_ || r >= rows_) {
                     return false;
                 }
@@ -67,7 +76,8 @@ namespace kestrel::sim {
             }
 
         private:
-            static constexpr double CELL = 0.25;  // m
+            static constexpr double MAX_CELLS = 1 << 20;
+            double cell_                      = 0.25;  // m
             struct Cell {
                 std::vector<std::size_t> segments;
                 std::vector<std::size_t> arcs;
@@ -82,6 +92,7 @@ namespace kestrel::sim {
     }  // namespace
 
     struct Renderer::Impl {
+        static inline std::atomic<int> contexts_created{0};
         const World& world;
         OSMesaContext gl = nullptr;
         std::vector<unsigned char> gl_buffer;
@@ -106,10 +117,19 @@ namespace kestrel::sim {
             mjv_defaultOption(&option);
             mjv_defaultCamera(&camera);
             mjr_defaultContext(&context);
-            mjv_makeScene(w.model(), &scene, 4000);
-            mjr_makeContext(w.model(), &context, mjFONTSCALE_100);
-            mjr_setBuffer(mjFB_OFFSCREEN, &context);
+            ++contexts_created;
+            try {
+                detail::guarded("renderer: MuJoCo's render context", [&] {
+                    mjv_makeScene(w.model(), &scene, 4000);
+                    mjr_makeContext(w.model(), &context, mjFONTSCALE_100);
+                    mjr_setBuffer(mjFB_OFFSCREEN, &context);
+                });
+            } catch (...) {
+                release();
+                throw;
+            }
             if (context.currentBuffer != mjFB_OFFSCREEN) {
+                release();
                 throw Error("MuJoCo: the offscreen framebuffer is not supported by this OpenGL context");
             }
             // no sites, no decorations: only what a camera would see
@@ -132,13 +152,19 @@ namespace kestrel::sim {
             }
         }
 
-        ~Impl() {
-            make_current();
+        ~Impl() { release(); }
+
+        void release() {
+            if (gl == nullptr) {
+                return;
+            }
+            OSMesaMakeCurrent(gl, gl_buffer.data(), GL_UNSIGNED_BYTE, 64, 64);
             mjr_freeContext(&context);
             mjv_freeScene(&scene);
             // release the context from this thread before destroying it, so OSMesa frees its framebuffer
             OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
             OSMesaDestroyContext(gl);
+            gl = nullptr;
         }
 
         Impl(const Impl&)            = delete;
@@ -154,18 +180,19 @@ namespace kestrel::sim {
         void pass(int camera_id, int width, int height, bool segment, bool want_rgb, bool want_depth) {
             camera.fixedcamid           = camera_id;
             option.geomgroup[NET_GROUP] = segment ? 0 : 1;
-            mjv_updateScene(world.model(), world.data(), &option, nullptr, &camera, mjCAT_ALL, &scene);
-            scene.flags[mjRND_SEGMENT] = segment ? 1 : 0;
-            scene.flags[mjRND_IDCOLOR] = segment ? 1 : 0;
-            scene.flags[mjRND_SKYBOX]  = segment ? 0 : 1;
-            const mjrRect viewport{0, 0, width, height};
-            mjr_render(viewport, &scene, &context);
             rgb_scratch.resize(static_cast<std::size_t>(width) * height * 3);
             depth_scratch.resize(static_cast<std::size_t>(width) * height);
-            mjr_readPixels(want_rgb ? rgb_scratch.data() : nullptr,
-                           want_depth ? depth_scratch.data() : nullptr,
-                           viewport,
-                           &context);
+            unsigned char* rgb_out = want_rgb ? rgb_scratch.data() : nullptr;
+            float* depth_out       = want_depth ? depth_scratch.data() : nullptr;
+            detail::guarded("renderer: rendering a frame", [&] {
+                mjv_updateScene(world.model(), world.data(), &option, nullptr, &camera, mjCAT_ALL, &scene);
+                scene.flags[mjRND_SEGMENT] = segment ? 1 : 0;
+                scene.flags[mjRND_IDCOLOR] = segment ? 1 : 0;
+                scene.flags[mjRND_SKYBOX]  = segment ? 0 : 1;
+                const mjrRect viewport{0, 0, width, height};
+                mjr_render(viewport, &scene, &context);
+                mjr_readPixels(rgb_out, depth_out, viewport, &context);
+            });
         }
 
         static void flip_rgb(const std::vector<unsigned char>& from,
@@ -182,12 +209,28 @@ namespace kestrel::sim {
         }
     };
 
-    Renderer::Renderer(const World& world) : impl_(std::make_unique<Impl>(world)) {}
+    Renderer::Renderer(const World& world) : world_(&world) {}
 
     Renderer::~Renderer() = default;
 
+    int Renderer::contexts_created() {
+        return Impl::contexts_created;
+    }
+
+    Renderer::Impl& Renderer::impl() {
+        // the OpenGL context is made on the first picture, so a world that is only stepped needs no OpenGL
+        if (!impl_) {
+            impl_ = std::make_unique<Impl>(*world_);
+        }
+        return *impl_;
+    }
+
     CameraFrame Renderer::render_camera(int robot, const Channels& channels) {
-        auto& r = *impl_;
+        if (robot < 0 || robot >= world_->robot_count()) {
+            throw Error("render_camera: no robot " + std::to_string(robot) + " (the world has " +
+                        std::to_string(world_->robot_count()) + ")");
+        }
+        auto& r = impl();
         r.make_current();
         r.world.sync();
         const auto& lens = r.world.description().robot.lens;
@@ -259,7 +302,7 @@ namespace kestrel::sim {
     }
 
     CameraFrame Renderer::render_overview() {
-        auto& r = *impl_;
+        auto& r = impl();
         r.make_current();
         r.world.sync();
         const int w = r.world.description().overview_width, h = r.world.description().overview_height;

@@ -11,6 +11,7 @@
 #include <mujoco/mujoco.h>
 
 #include "Convention.hpp"
+#include "Mujoco.hpp"
 #include "kestrel/sim/Error.hpp"
 #include "kestrel/sim/Mjcf.hpp"
 
@@ -112,6 +113,34 @@ namespace kestrel::sim {
 
     World::World(WorldDescription description)
         : description_(std::move(description)), field_(description_.field), noise_(std::make_unique<Noise>()) {
+        detail::install_mujoco_handlers();
+        try {
+            build();
+        } catch (const std::bad_alloc&) {
+            release();
+            throw Error("world: out of memory building the simulated world (" +
+                        std::to_string(description_.robots.size()) + " robots of " +
+                        std::to_string(description_.robot.model ? description_.robot.model->n_links() : 0) +
+                        " links on a " + std::to_string(description_.field.length) + " x " +
+                        std::to_string(description_.field.width) + " m field)");
+        } catch (...) {
+            release();
+            throw;
+        }
+    }
+
+    void World::release() {
+        if (data_ != nullptr) {
+            mj_deleteData(data_);
+            data_ = nullptr;
+        }
+        if (model_ != nullptr) {
+            mj_deleteModel(model_);
+            model_ = nullptr;
+        }
+    }
+
+    void World::build() {
         mjcf_ = build_mjcf(description_);
 
         // compile from memory: the MJCF and the generated field texture live in a virtual file system
@@ -121,12 +150,14 @@ namespace kestrel::sim {
         add_vfs_file(vfs.get(), "world.xml", mjcf_.data(), mjcf_.size());
         add_vfs_file(vfs.get(), FIELD_TEXTURE_FILE, texture.data(), texture.size());
         char error[1024] = {0};
-        model_           = mj_loadXML("world.xml", vfs.get(), error, sizeof(error));
+        mjVFS* v         = vfs.get();
+        detail::guarded("world: compiling the generated world",
+                        [&] { model_ = mj_loadXML("world.xml", v, error, sizeof(error)); });
         mj_deleteVFS(vfs.get());
         if (model_ == nullptr) {
             throw Error(std::string("MuJoCo could not compile the generated world: ") + error);
         }
-        data_ = mj_makeData(model_);
+        detail::guarded("world: allocating the simulation data", [&] { data_ = mj_makeData(model_); });
 
         // index every robot's joints, actuators, sensors and frames once
         const auto& spec = description_.robot;
@@ -189,6 +220,7 @@ namespace kestrel::sim {
         }
         draw_variations();
         reset();
+        check_placements();
     }
 
     void World::draw_variations() {
@@ -239,7 +271,7 @@ namespace kestrel::sim {
             noise_->robots.push_back(std::move(v));
         }
         // masses changed: MuJoCo's derived constants (subtree masses, inverse weights) follow
-        mj_setConst(model_, data_);
+        detail::guarded("world: the robots' mass variation", [&] { mj_setConst(model_, data_); });
 
         // a ring of whole-world states long enough for the sensor latency
         if (n.sensor_latency > 0.0) {
@@ -254,12 +286,7 @@ namespace kestrel::sim {
     }
 
     World::~World() {
-        if (data_ != nullptr) {
-            mj_deleteData(data_);
-        }
-        if (model_ != nullptr) {
-            mj_deleteModel(model_);
-        }
+        release();
     }
 
     mjData_* World::data() const {
@@ -272,7 +299,7 @@ namespace kestrel::sim {
 
     void World::sync() const {
         if (dirty_) {
-            mj_forward(model_, data_);
+            detail::guarded("world: computing the current state", [this] { mj_forward(model_, data_); });
             dirty_ = false;
         }
     }
@@ -282,6 +309,12 @@ namespace kestrel::sim {
     }
 
     void World::step(int steps) {
+        if (!failure_.empty()) {
+            throw Error(failure_ + " (reset() the world to go on)");
+        }
+        if (!placements_checked_) {
+            check_placements();
+        }
         auto& history = noise_->history;
         for (int i = 0; i < steps; ++i) {
             // servo targets whose bus delay has passed reach the servos
@@ -301,24 +334,136 @@ namespace kestrel::sim {
                 std::copy_n(data_->qpos, model_->nq, h->qpos.begin());
                 std::copy_n(data_->qvel, model_->nv, h->qvel.begin());
             }
+            const double before = data_->time;
+            bool ok             = true;
             if (noise_->pushes.empty()) {
-                mj_step(model_, data_);
+                ok = step_guarded(0);
             } else {
                 // the push's torque about the torso's centre of mass needs this step's body positions: the
                 // split step (equal to mj_step for the Euler integrator) computes them first
-                mj_step1(model_, data_);
-                apply_pushes();
-                mj_step2(model_, data_);
+                ok = step_guarded(1);
+                if (ok) {
+                    apply_pushes();
+                    ok = step_guarded(2);
+                }
                 if (noise_->pushes.empty()) {
                     // the last push is over: no force is left behind for the next step
                     mju_zero(data_->xfrc_applied, 6 * model_->nbody);
                 }
             }
+            if (!ok) {
+                fail("MuJoCo error in the step from t = " + std::to_string(before) +
+                     " s: " + detail::last_mujoco_error());
+            }
+            check_warnings(before, false);
             if (h != nullptr) {
                 std::copy_n(data_->sensordata, model_->nsensordata, h->sensordata.begin());
             }
         }
         dirty_ = true;
+    }
+
+    bool World::step_guarded(int part) {
+        // no C++ object lives across these calls (a MuJoCo error longjmps out of them)
+        struct Call {
+            const mjModel* m;
+            mjData* d;
+            int part;
+        } call{model_, data_, part};
+        return detail::run_guarded(
+            [](void* a) {
+                const auto* c = static_cast<const Call*>(a);
+                if (c->part == 0) {
+                    mj_step(c->m, c->d);
+                } else if (c->part == 1) {
+                    mj_step1(c->m, c->d);
+                } else {
+                    mj_step2(c->m, c->d);
+                }
+            },
+            &call);
+    }
+
+    void World::fail(const std::string& what) {
+        // MuJoCo may have reset the state already: nothing after this is the simulation that was asked for
+        failure_ = what;
+        dirty_   = true;
+        throw Error(what);
+    }
+
+    std::string World::describe_index(int warning, int info) const {
+        // what the warning's index is: a position coordinate, a degree of freedom or an actuator
+        int joint = -1;
+        std::string what;
+        if (warning == mjWARN_BADQPOS && info >= 0 && info < model_->nq) {
+            for (int j = 0; j < model_->njnt; ++j) {
+                if (model_->jnt_qposadr[j] <= info) {
+                    joint = j;
+                }
+            }
+            what = "position coordinate " + std::to_string(info);
+        } else if ((warning == mjWARN_BADQVEL || warning == mjWARN_BADQACC || warning == mjWARN_INERTIA) && info >= 0 &&
+                   info < model_->nv) {
+            joint = model_->dof_jntid[info];
+            what  = "degree of freedom " + std::to_string(info);
+        } else if (warning == mjWARN_BADCTRL && info >= 0 && info < model_->nu) {
+            const char* n = mj_id2name(model_, mjOBJ_ACTUATOR, info);
+            joint         = model_->actuator_trnid[2 * info];
+            what          = std::string("actuator '") + (n == nullptr ? "?" : n) + "'";
+        } else {
+            return "";
+        }
+        if (joint >= 0) {
+            const char* n  = mj_id2name(model_, mjOBJ_JOINT, joint);
+            const int body = model_->jnt_bodyid[joint];
+            const char* b  = mj_id2name(model_, mjOBJ_BODY, body);
+            what +=
+                std::string(", joint '") + (n == nullptr ? "?" : n) + "' of body '" + (b == nullptr ? "?" : b) + "'";
+            what += ", " + owner_of_body(body);
+        }
+        return what;
+    }
+
+    std::string World::owner_of_body(int body) const {
+        const int root = model_->body_rootid[body];
+        for (std::size_t r = 0; r < robots_.size(); ++r) {
+            if (robots_[r].root_body == root) {
+                return "robot " + std::to_string(r) + " ('" + description_.robots[r].prefix + "')";
+            }
+        }
+        const char* n = mj_id2name(model_, mjOBJ_BODY, root);
+        return n != nullptr && std::string(n) == "ball" ? std::string("the ball") : std::string("the field");
+    }
+
+    void World::check_warnings(double before, bool first) {
+        // MuJoCo counts each warning; a bad number in the state makes mj_step reset the whole world (time too)
+        // and go on from there, which is never what was simulated
+        for (int w = 0; w < mjNWARNING; ++w) {
+            if (w == mjWARN_VGEOMFULL) {
+                continue;  // the renderer's scene, not the physics
+            }
+            if (data_->warning[w].number > 0) {
+                const int info          = data_->warning[w].lastinfo;
+                static const char* id[] = {"mjWARN_INERTIA",
+                                           "mjWARN_CONTACTFULL",
+                                           "mjWARN_CNSTRFULL",
+                                           "mjWARN_VGEOMFULL",
+                                           "mjWARN_BADQPOS",
+                                           "mjWARN_BADQVEL",
+                                           "mjWARN_BADQACC",
+                                           "mjWARN_BADCTRL"};
+                const std::string where = describe_index(w, info);
+                const std::string when =
+                    first ? std::string("the world is unstable as placed, before stepping")
+                          : "simulation unstable in the step from t = " + std::to_string(before) + " s";
+                fail(when + ": " + id[w] + " (" + mju_warningText(w, info) + ")" +
+                     (where.empty() ? "" : " at " + where) + "; MuJoCo resets the world, the run cannot go on");
+            }
+        }
+        if (data_->time < before) {
+            fail("simulation reset itself in the step from t = " + std::to_string(before) + " s (time went back to " +
+                 std::to_string(data_->time) + " s)");
+        }
     }
 
     void World::push(int robot, const Eigen::Vector3d& force_f, double duration) {
@@ -364,6 +509,13 @@ namespace kestrel::sim {
     void World::set_servo(int robot, int servo, const ServoTarget& target) {
         // out_of_range for a robot or servo the world does not have, before anything is queued
         static_cast<void>(robots_.at(static_cast<std::size_t>(robot)).actuator.at(static_cast<std::size_t>(servo)));
+        if (!std::isfinite(target.position) || !std::isfinite(target.gain)) {
+            std::ostringstream os;
+            os << "set_servo: robot " << robot << " servo "
+               << description_.robot.servos[static_cast<std::size_t>(servo)].name << ": target position "
+               << target.position << " rad and gain " << target.gain << " must be finite";
+            throw Error(os.str());
+        }
         ServoTarget t = target;
         t.position += noise_->gaussian(description_.noise.servo_target);
         // the command travels down the bus first
@@ -518,11 +670,53 @@ namespace kestrel::sim {
         return robots_.at(static_cast<std::size_t>(robot)).camera;
     }
 
-    void World::apply_placement(int robot, const Eigen::Isometry3d& Hft, std::span<const double> joints) {
-        const auto& r = robots_.at(static_cast<std::size_t>(robot));
-        if (!joints.empty() && joints.size() != r.qpos.size()) {
-            throw Error("place_robot: expected " + std::to_string(r.qpos.size()) + " joint angles, got " +
+    void World::check_robot_placement(int robot, const Eigen::Vector3d& rTFf, std::span<const double> joints) const {
+        if (robot < 0 || robot >= robot_count()) {
+            throw Error("place_robot: no robot " + std::to_string(robot) + " (the world has " +
+                        std::to_string(robot_count()) + ")");
+        }
+        const std::string who = "place_robot: robot " + std::to_string(robot) + " ('" +
+                                description_.robots[static_cast<std::size_t>(robot)].prefix + "')";
+        const auto& servos = description_.robot.servos;
+        if (!joints.empty() && joints.size() != servos.size()) {
+            throw Error(who + ": expected " + std::to_string(servos.size()) + " joint angles, got " +
                         std::to_string(joints.size()));
+        }
+        const Eigen::Vector2d half = field_.ground_half_extents();
+        if (!rTFf.allFinite() || std::abs(rTFf.x()) > half.x() || std::abs(rTFf.y()) > half.y() ||
+            std::abs(rTFf.z()) > MAX_HEIGHT) {
+            std::ostringstream os;
+            os << who << ": torso position (" << rTFf.x() << ", " << rTFf.y() << ", " << rTFf.z()
+               << ") m must be on the ground (|x| <= " << half.x() << ", |y| <= " << half.y()
+               << " m, |z| <= " << MAX_HEIGHT << " m)";
+            throw Error(os.str());
+        }
+        for (std::size_t j = 0; j < joints.size(); ++j) {
+            // an angle far outside the joint's range is a violated limit the solver snaps back on the first step;
+            // a little outside is what a fall leaves (MuJoCo's limits are soft), and a pose copied from it
+            const auto& s    = servos[j];
+            const bool range = s.lower < s.upper;
+            if (!std::isfinite(joints[j]) || (range && (joints[j] < s.lower - MAX_JOINT_RANGE_EXCESS ||
+                                                        joints[j] > s.upper + MAX_JOINT_RANGE_EXCESS))) {
+                std::ostringstream os;
+                os << who << ": joint " << s.name << " angle " << joints[j] << " rad";
+                if (std::isfinite(joints[j])) {
+                    os << " is outside its range [" << s.lower << ", " << s.upper << "] rad by more than "
+                       << MAX_JOINT_RANGE_EXCESS << " rad";
+                } else {
+                    os << " is not finite";
+                }
+                throw Error(os.str());
+            }
+        }
+    }
+
+    void World::apply_placement(int robot, const Eigen::Isometry3d& Hft, std::span<const double> joints) {
+        check_robot_placement(robot, Hft.translation(), joints);
+        const auto& r = robots_.at(static_cast<std::size_t>(robot));
+        if (!Hft.linear().allFinite() ||
+            !(Hft.linear().transpose() * Hft.linear()).isApprox(Eigen::Matrix3d::Identity(), 1e-6)) {
+            throw Error("place_robot: robot " + std::to_string(robot) + "'s torso orientation is not a rotation");
         }
         // a teleport is no motion: no late reading or command in flight describes the new state
         noise_->forget_history();
@@ -546,13 +740,14 @@ namespace kestrel::sim {
             data_->qpos[r.qpos[j]] = joints.empty() ? 0.0 : joints[j];
             data_->qvel[r.dof[j]]  = 0.0;
         }
-        dirty_ = true;
+        dirty_              = true;
+        placements_checked_ = false;
     }
 
     void World::level_on_ground(int robot, const Eigen::Vector2d& rTFf) {
         // turn the torso so the mean sole normal points up, then lower it until the lowest sole corner touches
         const auto& r = robots_.at(static_cast<std::size_t>(robot));
-        mj_kinematics(model_, data_);
+        kinematics();
         const auto soles        = std::array{body_pose(data_, r.sole_body[0]), body_pose(data_, r.sole_body[1])};
         const Eigen::Vector3d z = (soles[0].linear().col(2) + soles[1].linear().col(2)).normalized();
         const Eigen::Matrix3d level =
@@ -561,7 +756,7 @@ namespace kestrel::sim {
         Hft.linear()               = level * Hft.linear();
         std::vector<double> joints = joint_positions(robot);
         apply_placement(robot, Hft, joints);
-        mj_kinematics(model_, data_);
+        kinematics();
         double lowest = 1e9;
         for (const int site : r.touch_site) {
             lowest = std::min(lowest, data_->site_xpos[3 * site + 2]);
@@ -571,6 +766,10 @@ namespace kestrel::sim {
     }
 
     void World::place_robot(int robot, const Eigen::Vector3d& pose, std::span<const double> joints) {
+        check_robot_placement(robot, Eigen::Vector3d(pose.x(), pose.y(), 0.0), joints);
+        if (!std::isfinite(pose.z())) {
+            throw Error("place_robot: robot " + std::to_string(robot) + "'s yaw is not finite");
+        }
         Eigen::Isometry3d Hft = Eigen::Isometry3d::Identity();
         Hft.linear()          = Eigen::AngleAxisd(pose.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
         Hft.translation()     = Eigen::Vector3d(pose.x(), pose.y(), 1.0);
@@ -588,11 +787,28 @@ namespace kestrel::sim {
     }
 
     void World::place_ball(const Eigen::Vector3d& rBFf, const Eigen::Vector3d& vBf) {
-        double* qpos = data_->qpos + ball_qpos_;
-        qpos[0]      = rBFf.x();
-        qpos[1]      = rBFf.y();
-        qpos[2]      = rBFf.z();
-        qpos[3]      = 1.0;
+        const Eigen::Vector2d half = field_.ground_half_extents();
+        const double r             = description_.ball.radius;
+        if (!rBFf.allFinite() || std::abs(rBFf.x()) > half.x() || std::abs(rBFf.y()) > half.y() ||
+            rBFf.z() < r - MAX_PLACEMENT_OVERLAP || rBFf.z() > MAX_HEIGHT) {
+            std::ostringstream os;
+            os << "place_ball: the ball's centre (" << rBFf.x() << ", " << rBFf.y() << ", " << rBFf.z()
+               << ") m must be on the ground (|x| <= " << half.x() << ", |y| <= " << half.y()
+               << " m) with z in [radius " << r << " m, " << MAX_HEIGHT << " m]";
+            throw Error(os.str());
+        }
+        if (!vBf.allFinite() || vBf.norm() > MAX_BALL_SPEED) {
+            std::ostringstream os;
+            os << "place_ball: the ball's velocity (" << vBf.x() << ", " << vBf.y() << ", " << vBf.z()
+               << ") m/s must be finite and at most " << MAX_BALL_SPEED << " m/s";
+            throw Error(os.str());
+        }
+        placements_checked_ = false;
+        double* qpos        = data_->qpos + ball_qpos_;
+        qpos[0]             = rBFf.x();
+        qpos[1]             = rBFf.y();
+        qpos[2]             = rBFf.z();
+        qpos[3]             = 1.0;
         qpos[4] = qpos[5] = qpos[6] = 0.0;
         for (int i = 0; i < 6; ++i) {
             data_->qvel[ball_dof_ + i] = i < 3 ? vBf[i] : 0.0;
@@ -600,9 +816,54 @@ namespace kestrel::sim {
         dirty_ = true;
     }
 
+    std::string World::describe_geom(int geom) const {
+        std::ostringstream os;
+        os.precision(4);
+        const int body = model_->geom_bodyid[geom];
+        const int root = model_->body_rootid[body];
+        const char* n  = mj_id2name(model_, mjOBJ_GEOM, geom);
+        if (root == 0) {
+            const Eigen::Map<const Eigen::Vector3d> p(data_->geom_xpos + 3 * static_cast<std::ptrdiff_t>(geom));
+            os << "the field's '" << (n == nullptr ? "?" : n) << "'";
+            if (geom != floor_geom_) {
+                os << " at (" << p.x() << ", " << p.y() << ", " << p.z() << ") m";
+            }
+            return os.str();
+        }
+        const Eigen::Map<const Eigen::Vector3d> p(data_->xpos + 3 * static_cast<std::ptrdiff_t>(root));
+        os << owner_of_body(body) << (root == model_->geom_bodyid[floor_geom_] ? "" : "") << " at (" << p.x() << ", "
+           << p.y() << ", " << p.z() << ") m (geom '" << (n == nullptr ? "?" : n) << "')";
+        return os.str();
+    }
+
+    void World::check_placements() {
+        // anything placed inside anything else (robots in each other, a ball or a robot in the ground or a goal
+        // post) would be thrown apart by the contact solver on the first step
+        sync();
+        check_warnings(data_->time, true);
+        for (int i = 0; i < data_->ncon; ++i) {
+            const mjContact& c = data_->contact[i];
+            if (c.dist < -MAX_PLACEMENT_OVERLAP) {
+                std::ostringstream os;
+                os.precision(3);
+                os << "world placement: " << describe_geom(c.geom1) << " and " << describe_geom(c.geom2)
+                   << " overlap by " << -c.dist << " m (at most " << MAX_PLACEMENT_OVERLAP
+                   << " m is allowed); place them apart";
+                throw Error(os.str());
+            }
+        }
+        placements_checked_ = true;
+    }
+
+    void World::kinematics() {
+        detail::guarded("world: placing a robot", [this] { mj_kinematics(model_, data_); });
+    }
+
     void World::reset() {
         // fresh data, nominal gains, the described placements, and the noise stream from its seed
-        mj_resetData(model_, data_);
+        detail::guarded("world: reset", [this] { mj_resetData(model_, data_); });
+        std::memset(data_->warning, 0, sizeof(data_->warning));
+        failure_.clear();
         noise_->rng.seed(description_.seed);
         noise_->commands.clear();
         noise_->pushes.clear();

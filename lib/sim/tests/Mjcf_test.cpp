@@ -2,6 +2,8 @@
 #include "kestrel/sim/Mjcf.hpp"
 
 #include <cstring>
+#include <functional>
+#include <limits>
 #include <memory>
 #include <regex>
 
@@ -11,6 +13,7 @@
 #include "TestRobot.hpp"
 #include "kestrel/kinematics/UrdfParser.hpp"
 #include "kestrel/sim/Error.hpp"
+#include "kestrel/sim/World.hpp"
 
 namespace kestrel::sim {
     namespace {
@@ -134,6 +137,152 @@ namespace kestrel::sim {
             w.robots.pop_back();
             w.robot.lens.projection = visualmesh::Projection::EQUIDISTANT;
             EXPECT_THROW(build_mjcf(w), Error);
+        }
+
+        // the NUgus with `n` more small links under its torso: a chain (each below the last) or all on the torso
+        RobotSpec with_extra_links(const std::filesystem::path& urdf, int n, bool chain) {
+            RobotSpec spec                      = nugus_robot(urdf);
+            std::vector<kinematics::Link> links = spec.model->links();
+            int parent                          = 0;
+            for (int i = 0; i < n; ++i) {
+                kinematics::Link l;
+                l.name       = "extra" + std::to_string(i);
+                l.joint_name = "extra_joint" + std::to_string(i);
+                l.parent     = chain ? parent : 0;
+                l.joint_type = kinematics::JointType::FIXED;
+                l.rJPp       = Eigen::Vector3d(0.0, 0.0, 0.001);
+                links.push_back(l);
+                parent = static_cast<int>(links.size()) - 1;
+            }
+            spec.model = std::make_shared<const kinematics::RobotModel>("extra", links, "extra.urdf");
+            return spec;
+        }
+
+        std::string error_of(const WorldDescription& w) {
+            try {
+                build_mjcf(w);
+            } catch (const std::exception& e) {
+                return e.what();
+            }
+            return "";
+        }
+
+        TEST(Mjcf, QuotesAndMarkupInNamesAreEscaped) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            WorldDescription w;
+            w.robot = nugus_robot(urdf);
+            for (const std::string prefix : {"r\"1_", "<b>_", "a&b_", "it's_", "x\"/><geom name=\"y_"}) {
+                w.robots.push_back({prefix, Team::RED, Eigen::Vector3d::Zero(), {}});
+                const std::string xml = build_mjcf(w);
+                w.robots.clear();
+                // MuJoCo reads it back with the names as they were
+                char error[1000] = "";
+                mjVFS vfs;
+                mj_defaultVFS(&vfs);
+                const auto tex = field_texture(field::FieldModel(w.field));
+                ASSERT_EQ(mj_makeEmptyFileVFS(&vfs, "w.xml", static_cast<int>(xml.size())), 0);
+                std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, "w.xml")], xml.data(), xml.size());
+                ASSERT_EQ(mj_makeEmptyFileVFS(&vfs, FIELD_TEXTURE_FILE, static_cast<int>(tex.size())), 0);
+                std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, FIELD_TEXTURE_FILE)], tex.data(), tex.size());
+                mjModel* m = mj_loadXML("w.xml", &vfs, error, sizeof(error));
+                mj_deleteVFS(&vfs);
+                ASSERT_NE(m, nullptr) << prefix << ": " << error;
+                EXPECT_GE(mj_name2id(m, mjOBJ_JOINT, (prefix + "root").c_str()), 0) << prefix;
+                EXPECT_GE(mj_name2id(m, mjOBJ_ACTUATOR, (prefix + "R_KNEE").c_str()), 0) << prefix;
+                EXPECT_GE(mj_name2id(m, mjOBJ_SENSOR, (prefix + "gyro").c_str()), 0) << prefix;
+                EXPECT_EQ(m->nu, 20) << prefix;
+                mj_deleteModel(m);
+            }
+        }
+
+        TEST(Mjcf, ControlCharactersInNamesAreRefused) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            WorldDescription w;
+            w.robot = nugus_robot(urdf);
+            for (const std::string& prefix : {std::string("a\nb_"), std::string("tab\t_"), std::string("z\x7f_")}) {
+                w.robots               = {{prefix, Team::RED, Eigen::Vector3d::Zero(), {}}};
+                const std::string what = error_of(w);
+                EXPECT_NE(what.find("world.robots[0].prefix"), std::string::npos) << what;
+                EXPECT_NE(what.find("control characters"), std::string::npos) << what;
+            }
+            w.robots               = {{"r_", Team::RED, Eigen::Vector3d::Zero(), {}}};
+            w.robot.servos[4].name = "BAD\x01";
+            const std::string what = error_of(w);
+            EXPECT_NE(what.find("servo 'BAD\\x01'"), std::string::npos) << what;
+        }
+
+        TEST(Mjcf, RobotsTooLargeForMuJoCoAreRefusedAndTheLargestAllowedBuilds) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            WorldDescription w;
+            w.robots = {{"r_", Team::RED, Eigen::Vector3d(1.0, 1.0, 0.0), {}}};
+            // deeper than MuJoCo's XML reader nests
+            w.robot          = with_extra_links(urdf, MAX_ROBOT_DEPTH + 1, true);
+            std::string what = error_of(w);
+            EXPECT_NE(what.find("extra.urdf: link 'extra64' is 65 joints below the root"), std::string::npos) << what;
+            // more links than allowed
+            w.robot = with_extra_links(urdf, MAX_ROBOT_LINKS, false);
+            what    = error_of(w);
+            EXPECT_NE(what.find("extra.urdf: "), std::string::npos) << what;
+            EXPECT_NE(what.find("at most 256"), std::string::npos) << what;
+            // the deepest robot allowed compiles (MuJoCo's XML reader takes it)
+            w.robot = with_extra_links(urdf, MAX_ROBOT_DEPTH, true);
+            w.noise = NoiseDescription::perfect();
+            EXPECT_NO_THROW(World{w});
+            // more robots than contact bits
+            w.robot = nugus_robot(urdf);
+            w.robots.clear();
+            for (int i = 0; i <= MAX_ROBOTS; ++i) {
+                w.robots.push_back({"r" + std::to_string(i) + "_", Team::RED, Eigen::Vector3d(0.0, i, 0.0), {}});
+            }
+            EXPECT_NE(error_of(w).find("at most 16 robots, got 17"), std::string::npos) << error_of(w);
+        }
+
+        TEST(Mjcf, UnboundedSizesAndNonFiniteValuesAreRefused) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            const double nan = std::numeric_limits<double>::quiet_NaN();
+            WorldDescription base;
+            base.robot  = nugus_robot(urdf);
+            base.robots = {{"r_", Team::RED, Eigen::Vector3d::Zero(), {}}};
+            std::vector<std::pair<std::function<void(WorldDescription&)>, std::string>> cases{
+                {[](auto& w) { w.overview_width = 0; }, "overview_width x overview_height"},
+                {[](auto& w) { w.overview_height = 100000; }, "expected 1 to 4096 px each, got 1280 x 100000"},
+                {[](auto& w) { w.overview_width = -5; }, "got -5 x 720"},
+                {[](auto& w) { w.robot.lens = visualmesh::rectilinear_lens(20000, 480, 1.5); }, "world.robot.lens"},
+                {[&](auto& w) { w.ball_position.x() = nan; }, "world.ball_position"},
+                {[&](auto& w) { w.robots[0].pose.z() = nan; }, "world.robots[r_].pose"},
+                {[&](auto& w) { w.robot.servos[2].parameters.kp = nan; }, "servo R_SHOULDER_ROLL"},
+                {[](auto& w) { w.robot.servos[2].upper = std::numeric_limits<double>::infinity(); }, "must be finite"},
+                {[](auto& w) { w.solver_iterations = 0; }, "world.solver_iterations"},
+                {[](auto& w) { w.solver_iterations = 1000000; }, "world.solver_iterations"},
+                {[](auto& w) { w.timestep = 1.0; }, "world.timestep"},
+            };
+            for (const auto& [change, expected] : cases) {
+                WorldDescription w = base;
+                change(w);
+                const std::string what = error_of(w);
+                EXPECT_NE(what.find(expected), std::string::npos) << "'" << what << "' lacks '" << expected << "'";
+            }
+        }
+
+        TEST(Mjcf, AHugeFieldGetsABoundedTexture) {
+            // 1000 x 600 m at 1 cm texels would be 18 GB; the texture stays within its bounds instead
+            field::FieldDescription f;
+            f.length = 1000.0;
+            f.width  = 600.0;
+            const field::FieldModel m(f);
+            const double texel = field_texel(m);
+            EXPECT_GT(texel, FIELD_TEXEL);
+            const auto tex = field_texture(m);
+            int w = 0, h = 0;
+            std::memcpy(&w, tex.data(), 4);
+            std::memcpy(&h, tex.data() + 4, 4);
+            EXPECT_LE(w, MAX_FIELD_TEXTURE_SIDE);
+            EXPECT_LE(h, MAX_FIELD_TEXTURE_SIDE);
+            EXPECT_LE(static_cast<long>(w) * h, MAX_FIELD_TEXELS);
+            EXPECT_EQ(tex.size(), 8U + 3U * static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+            EXPECT_LE(tex.size(), 8U + 3U * static_cast<std::size_t>(MAX_FIELD_TEXELS));
+            // the standard field keeps its 1 cm texels
+            EXPECT_EQ(field_texel(field::FieldModel(field::FieldDescription{})), FIELD_TEXEL);
         }
 
     }  // namespace

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "TestRobot.hpp"
+#include "kestrel/sim/Error.hpp"
 
 namespace kestrel::sim {
     namespace {
@@ -242,6 +243,30 @@ namespace kestrel::sim {
             // the centre of the picture is the field (green), near the centre circle
             const std::uint8_t* c = &o.rgb[3 * (static_cast<std::size_t>(430) * 1280 + 800)];
             EXPECT_GT(c[1], c[0] + 30);
+        }
+
+        TEST(Renderer, NoOpenGLContextUntilTheFirstPicture) {
+            const auto urdf = test::nugus_urdf();
+            if (!urdf) {
+                GTEST_SKIP() << "no NUgus robot folder (kestrel::robot::find_robot)";
+            }
+            // a world with a renderer that is only stepped makes no OpenGL context (a machine without working
+            // OpenGL can still simulate)
+            const int before = Renderer::contexts_created();
+            World world(scene(*urdf));
+            Renderer renderer(world);
+            world.step(100);
+            world.reset();
+            world.step(10);
+            EXPECT_FALSE(renderer.has_context());
+            EXPECT_EQ(Renderer::contexts_created(), before);
+            // the first picture makes it, once
+            EXPECT_THROW(renderer.render_camera(1), Error);  // no robot 1: refused before any OpenGL
+            EXPECT_FALSE(renderer.has_context());
+            static_cast<void>(renderer.render_overview());
+            static_cast<void>(renderer.render_camera(0, Channels{true, false, false}));
+            EXPECT_TRUE(renderer.has_context());
+            EXPECT_EQ(Renderer::contexts_created(), before + 1);
         }
 
     }  // namespace

@@ -3,8 +3,12 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
@@ -434,6 +438,231 @@ namespace kestrel::sim {
                     EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos) << e.what();
                 }
             }
+        }
+
+        // the robot with its links changed by `change`
+        template <typename F>
+        RobotSpec changed_robot(const RobotSpec& spec, F change) {
+            std::vector<kinematics::Link> links = spec.model->links();
+            change(links);
+            RobotSpec out = spec;
+            out.model     = std::make_shared<const kinematics::RobotModel>(spec.model->name(), links, "changed robot");
+            return out;
+        }
+
+        // runs `steps` steps or until the world throws; the error's message, empty when none
+        std::string run_until_error(World& world, int steps) {
+            try {
+                for (int i = 0; i < steps; ++i) {
+                    world.step();
+                }
+            } catch (const Error& e) {
+                return e.what();
+            }
+            return "";
+        }
+
+        // the NUgus with one link (and the links named like it) `factor` times as heavy
+        RobotSpec heavier(const RobotSpec& spec, const std::string& link, double factor) {
+            return changed_robot(spec, [&](auto& links) {
+                for (auto& l : links) {
+                    if (l.name.find(link) != std::string::npos && l.mass > 0.0) {
+                        l.mass *= factor;
+                        l.inertia *= factor;
+                    }
+                }
+            });
+        }
+
+        TEST(World, HugeMassStopsWithAnErrorNamingWhatWentUnstable) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            // a torso of 10^20 times its mass on servos made for a 7 kg robot: MuJoCo's accelerations blow up a
+            // quarter of a second in, and it would reset the whole world and go on from time 0
+            auto description  = perfect_robot(urdf);
+            description.robot = heavier(description.robot, "torso", 1e20);
+            World world(description);
+            const std::string what = run_until_error(world, 5000);
+            ASSERT_FALSE(what.empty()) << "stepped 10 s; torso at " << world.Hft(0).translation().transpose();
+            EXPECT_NE(what.find("simulation unstable in the step from t = 0.2"), std::string::npos) << what;
+            EXPECT_NE(what.find("mjWARN_BADQACC"), std::string::npos) << what;
+            EXPECT_NE(what.find("robot 0 ('red1_')"), std::string::npos) << what;
+            EXPECT_NE(what.find("joint 'red1_"), std::string::npos) << what;
+            // and the world stays stopped until it is reset
+            try {
+                world.step();
+                FAIL() << "stepped on after an instability";
+            } catch (const Error& e) {
+                EXPECT_NE(std::string(e.what()).find("reset() the world"), std::string::npos) << e.what();
+            }
+        }
+
+        TEST(World, AWorldUnstableBeforeItsFirstStepIsRefused) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            // a head of 10^20 times its mass makes the inertia matrix singular at once
+            auto description  = perfect_robot(urdf);
+            description.robot = heavier(description.robot, "head", 1e20);
+            try {
+                World world(description);
+                FAIL() << "built";
+            } catch (const Error& e) {
+                const std::string what = e.what();
+                EXPECT_NE(what.find("unstable as placed"), std::string::npos) << what;
+                EXPECT_NE(what.find("mjWARN_"), std::string::npos) << what;
+                EXPECT_NE(what.find("robot 0 ('red1_')"), std::string::npos) << what;
+            }
+        }
+
+        TEST(World, BadNumberInTheStateNamesTheJointAndRobotAndNeverContinues) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            auto description = perfect_robot(urdf);
+            description.robots.push_back({"blue1_", Team::BLUE, Eigen::Vector3d(1.0, -0.5, 0.0), nugus_stand_pose()});
+            World world(description);
+            world.step(100);
+            const int joint = mj_name2id(world.model(), mjOBJ_JOINT, "blue1_left_knee_pitch");
+            ASSERT_GE(joint, 0);
+            struct Case {
+                const char* warning;
+                void (*corrupt)(World&, int);
+            };
+            const std::vector<Case> cases{
+                {"mjWARN_BADQPOS", [](World& w, int j) { w.data()->qpos[w.model()->jnt_qposadr[j]] = 1e20; }},
+                {"mjWARN_BADQVEL", [](World& w, int j) { w.data()->qvel[w.model()->jnt_dofadr[j]] = std::nan(""); }},
+                {"mjWARN_BADQACC", [](World& w, int j) { w.data()->qvel[w.model()->jnt_dofadr[j]] = 1e9; }},
+            };
+            for (const auto& c : cases) {
+                world.reset();
+                world.step(10);
+                const double t = world.time();
+                c.corrupt(world, joint);
+                const std::string what = run_until_error(world, 10);
+                EXPECT_NE(what.find(c.warning), std::string::npos) << what;
+                EXPECT_NE(what.find("t = " + std::to_string(t)), std::string::npos) << what;
+                EXPECT_NE(what.find("blue1_"), std::string::npos) << what;
+                EXPECT_NE(what.find("robot 1"), std::string::npos) << what;
+                EXPECT_THROW(world.step(), Error);
+            }
+            // reset gives the described world back
+            world.reset();
+            world.step(50);
+            EXPECT_NEAR(world.time(), 0.1, 1e-9);
+        }
+
+        TEST(World, NoMujocoLogFileIsEverWritten) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            const auto here = std::filesystem::current_path();
+            const auto dir = std::filesystem::temp_directory_path() / ("kestrel_sim_log_" + std::to_string(::getpid()));
+            std::filesystem::create_directories(dir);
+            std::filesystem::current_path(dir);
+            std::vector<std::string> messages;
+            set_mujoco_message_sink([&](const char* m) { messages.emplace_back(m); });
+            {
+                World world(perfect_robot(urdf));
+                world.step(10);
+                world.data()->qvel[world.model()->nv - 1] = 1e9;  // the ball spins too fast
+                EXPECT_FALSE(run_until_error(world, 10).empty());
+                world.reset();
+                world.data()->qpos[0] = std::nan("");
+                EXPECT_FALSE(run_until_error(world, 10).empty());
+            }
+            set_mujoco_message_sink({});
+            std::filesystem::current_path(here);
+            // MuJoCo's own words went to the sink, not to a file
+            ASSERT_EQ(messages.size(), 2U);
+            EXPECT_NE(messages[0].find("QACC"), std::string::npos) << messages[0];
+            EXPECT_NE(messages[1].find("QPOS"), std::string::npos) << messages[1];
+            EXPECT_FALSE(std::filesystem::exists(dir / "MUJOCO_LOG.TXT"));
+            EXPECT_FALSE(std::filesystem::exists(here / "MUJOCO_LOG.TXT"));
+            std::filesystem::remove_all(dir);
+        }
+
+        TEST(World, OverlappingPlacementsAreRefusedNamingBoth) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            auto expect_error = [](const WorldDescription& w, const std::vector<std::string>& words) {
+                try {
+                    World world(w);
+                    ADD_FAILURE() << "accepted";
+                } catch (const Error& e) {
+                    for (const auto& word : words) {
+                        EXPECT_NE(std::string(e.what()).find(word), std::string::npos) << e.what();
+                    }
+                }
+            };
+            // two robots in the same place
+            auto two = perfect_robot(urdf);
+            two.robots.push_back({"blue1_", Team::BLUE, Eigen::Vector3d(-0.95, 0.5, 0.0), nugus_stand_pose()});
+            expect_error(two, {"robot 0 ('red1_')", "robot 1 ('blue1_')", "overlap by", "-0.95"});
+            // the ball inside a robot
+            auto ball          = perfect_robot(urdf);
+            ball.ball_position = Eigen::Vector3d(-1.0, 0.5, 0.4);
+            expect_error(ball, {"the ball", "robot 0 ('red1_')", "overlap by"});
+            // a robot inside a goal post
+            auto post           = perfect_robot(urdf);
+            post.robots[0].pose = Eigen::Vector3d(4.5, 1.34, 0.0);
+            expect_error(post, {"goal_post_own_left", "robot 0"});
+            // a teleport below the floor is refused before the next step
+            World world(perfect_robot(urdf));
+            Eigen::Isometry3d H = Eigen::Isometry3d::Identity();
+            H.translation()     = Eigen::Vector3d(0.0, 2.0, 0.1);
+            world.place_robot(0, H, nugus_stand_pose());
+            try {
+                world.step();
+                FAIL() << "stepped";
+            } catch (const Error& e) {
+                EXPECT_NE(std::string(e.what()).find("the field's 'floor'"), std::string::npos) << e.what();
+            }
+            // moved apart, it steps
+            world.place_robot(0, Eigen::Vector3d(0.0, 2.0, 0.0), nugus_stand_pose());
+            EXPECT_NO_THROW(world.step(10));
+        }
+
+        TEST(World, ImpossiblePlacementsAreRefusedNamingTheValue) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            World world(perfect_robot(urdf));
+            const double nan = std::numeric_limits<double>::quiet_NaN();
+            const auto stand = nugus_stand_pose();
+            auto bent        = stand;
+            bent[12]         = 1000.0;  // an absurd knee angle
+            auto nan_joint   = stand;
+            nan_joint[3]     = nan;
+            const std::vector<std::pair<std::function<void()>, std::string>> cases{
+                {[&] { world.place_robot(0, Eigen::Vector3d(nan, 0.0, 0.0), stand); }, "torso position (nan"},
+                {[&] { world.place_robot(0, Eigen::Vector3d(0.0, 0.0, nan), stand); }, "yaw"},
+                {[&] { world.place_robot(0, Eigen::Vector3d(1000.0, 0.0, 0.0), stand); }, "on the ground"},
+                {[&] { world.place_robot(0, Eigen::Vector3d(0.0, -600.0, 0.0), stand); }, "(0, -600, 0)"},
+                {[&] { world.place_robot(0, Eigen::Vector3d(0.0, 0.0, 0.0), bent); }, "outside its range"},
+                {[&] { world.place_robot(0, Eigen::Vector3d(0.0, 0.0, 0.0), nan_joint); }, "not finite"},
+                {[&] { world.place_robot(0, Eigen::Vector3d(0.0, 0.0, 0.0), std::vector<double>(3, 0.0)); },
+                 "expected 20"},
+                {[&] { world.place_robot(2, Eigen::Vector3d(0.0, 0.0, 0.0), stand); }, "no robot 2"},
+                {[&] { world.place_ball(Eigen::Vector3d(0.0, 0.0, -1.0)); }, "ball's centre (0, 0, -1)"},
+                {[&] { world.place_ball(Eigen::Vector3d(0.0, 0.0, 0.02)); }, "radius"},
+                {[&] { world.place_ball(Eigen::Vector3d(nan, 0.0, 0.1)); }, "ball's centre (nan"},
+                {[&] { world.place_ball(Eigen::Vector3d(80.0, 0.0, 0.1)); }, "on the ground"},
+                {[&] { world.place_ball(Eigen::Vector3d(0.0, 0.0, 1000.0)); }, "20 m"},
+                {[&] { world.place_ball(Eigen::Vector3d(0.0, 0.0, 0.075), Eigen::Vector3d(1e9, 0, 0)); }, "velocity"},
+                {[&] {
+                     world.set_servo(0, 0, ServoTarget{nan, 1.0, true});
+                 },
+                 "must be finite"},
+                {[&] {
+                     world.set_servo(0, 0, ServoTarget{0.0, nan, true});
+                 },
+                 "must be finite"},
+            };
+            for (const auto& [call, expected] : cases) {
+                try {
+                    call();
+                    ADD_FAILURE() << "accepted: " << expected;
+                } catch (const Error& e) {
+                    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+                }
+            }
+            // the world was left as it was
+            EXPECT_NO_THROW(world.step(10));
+            // a little outside a range is what a fall leaves: accepted
+            auto fallen = stand;
+            fallen[12]  = 2.7 + 0.1;  // R_KNEE, range [0, 2.7]
+            EXPECT_NO_THROW(world.place_robot(0, Eigen::Vector3d(0.0, 2.0, 0.0), fallen));
         }
 
         TEST(World, BadInputGivesAClearError) {

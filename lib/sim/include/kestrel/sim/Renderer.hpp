@@ -38,8 +38,9 @@ namespace kestrel::sim {
     /// an OpenGL context, made current on each call.
     class Renderer {
     public:
-        /// Creates the OpenGL context and MuJoCo's render context for the world's model. Throws sim::Error when
-        /// OSMesa or the offscreen framebuffer is unavailable.
+        /// A renderer of the world. The OpenGL context and MuJoCo's render context are made on the first picture
+        /// (so a world that is only stepped, on a machine without working OpenGL, never needs them); that call
+        /// throws sim::Error when OSMesa, the offscreen framebuffer or MuJoCo's render context is unavailable.
         explicit Renderer(const World& world);
         ~Renderer();
         Renderer(const Renderer&)            = delete;
@@ -51,8 +52,15 @@ namespace kestrel::sim {
         /// The overview camera (RGB only), description().overview_width x overview_height.
         CameraFrame render_overview();
 
+        /// Whether this renderer has made its OpenGL context (it has rendered).
+        bool has_context() const { return impl_ != nullptr; }
+        /// How many OpenGL contexts renderers of this process have made.
+        static int contexts_created();
+
     private:
         struct Impl;
+        Impl& impl();
+        const World* world_;
         std::unique_ptr<Impl> impl_;
     };
 

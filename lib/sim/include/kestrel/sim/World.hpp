@@ -67,11 +67,17 @@ namespace kestrel::sim {
 
         /// s, simulated time since construction or reset.
         double time() const;
-        /// Advances physics by `steps` timesteps.
+        /// Advances physics by `steps` timesteps. Throws sim::Error when the placements overlap (checked before
+        /// the first step after construction or a teleport), and when the simulation becomes unstable: MuJoCo
+        /// raised a warning (a bad number in the positions, velocities, accelerations or controls, which makes
+        /// it reset the world; a full contact or constraint buffer; a singular inertia). The error names the
+        /// warning, the simulated time and the robot, joint and body MuJoCo reports; the world then refuses to
+        /// step until reset().
         void step(int steps = 1);
 
-        /// Sets one servo's target; noise (description.noise.servo_target) is added to the position, and it acts
-        /// description.noise.control_latency later (at the first step at or after that time).
+        /// Sets one servo's target (position and gain must be finite, else sim::Error); noise
+        /// (description.noise.servo_target) is added to the position, and it acts description.noise.control_latency
+        /// later (at the first step at or after that time).
         void set_servo(int robot, int servo, const ServoTarget& target);
         /// Sets every servo of a robot to the positions (servo order) at full gain, torque on.
         void set_servo_positions(int robot, std::span<const double> positions);
@@ -95,12 +101,29 @@ namespace kestrel::sim {
         /// Ground truth: every active contact.
         std::vector<Contact> contacts() const;
 
-        /// Teleports a robot: joints set, feet flat on the ground, torso at (x, y) with yaw, at rest.
+        /// Teleports a robot: joints set, feet flat on the ground, torso at (x, y) with yaw, at rest. Throws sim::Error
+        /// for a robot the world does not have, a position that is not finite or off the ground, or a joint angle
+        /// that is not finite or outside the servo's range by more than MAX_JOINT_RANGE_EXCESS.
         void place_robot(int robot, const Eigen::Vector3d& pose, std::span<const double> joints);
         /// Teleports a robot's torso to an exact pose (e.g. lying on its back), joints set, at rest.
         void place_robot(int robot, const Eigen::Isometry3d& Hft, std::span<const double> joints);
-        /// Teleports the ball (centre in {f}) with a velocity.
+        /// Teleports the ball (centre in {f}) with a velocity. Throws sim::Error for a centre that is not finite, off
+        /// the ground, lower than the radius less MAX_PLACEMENT_OVERLAP or above MAX_HEIGHT, or a velocity that is not
+        /// finite or above MAX_BALL_SPEED.
         void place_ball(const Eigen::Vector3d& rBFf, const Eigen::Vector3d& vBf = Eigen::Vector3d::Zero());
+        /// m, the deepest two things may be placed inside each other (robots, the ball, the ground, goal posts);
+        /// deeper, the first step() or the constructor throws sim::Error naming both and their positions. A robot
+        /// teleported into a lying pose a few centimetres into the floor settles; deeper, the contact solver
+        /// throws things apart.
+        static constexpr double MAX_PLACEMENT_OVERLAP = 0.05;
+        /// m, the highest a torso or the ball may be placed (and the deepest a torso); x and y must be on the
+        /// ground (the field and its border strip, FieldModel::ground_half_extents).
+        static constexpr double MAX_HEIGHT = 20.0;
+        /// rad, how far outside its servo's range a placed joint angle may be (MuJoCo's joint limits are soft, so
+        /// a pose taken from a simulated fall is a little outside them).
+        static constexpr double MAX_JOINT_RANGE_EXCESS = 0.25;
+        /// m/s, the fastest a ball may be placed.
+        static constexpr double MAX_BALL_SPEED = 50.0;
         /// N, the largest push force push() accepts (about 150 times the NUgus' weight).
         static constexpr double MAX_PUSH_FORCE = 10000.0;
         /// s, the longest push push() accepts.
@@ -138,6 +161,17 @@ namespace kestrel::sim {
         void apply_placement(int robot, const Eigen::Isometry3d& Hft, std::span<const double> joints);
         void level_on_ground(int robot, const Eigen::Vector2d& rTFf);
         void apply_pushes();
+        void build();
+        void release();
+        void kinematics();
+        bool step_guarded(int part);
+        [[noreturn]] void fail(const std::string& what);
+        void check_warnings(double before, bool first);
+        void check_placements();
+        void check_robot_placement(int robot, const Eigen::Vector3d& rTFf, std::span<const double> joints) const;
+        std::string describe_index(int warning, int info) const;
+        std::string describe_geom(int geom) const;
+        std::string owner_of_body(int body) const;
 
         WorldDescription description_;
         field::FieldModel field_;
@@ -147,10 +181,12 @@ namespace kestrel::sim {
         mutable bool dirty_ = true;
         std::vector<RobotIndex> robots_;
         std::vector<Label> geom_labels_;
-        int ball_qpos_       = 0;
-        int ball_dof_        = 0;
-        int overview_camera_ = -1;
-        int floor_geom_      = -1;
+        int ball_qpos_           = 0;
+        int ball_dof_            = 0;
+        int overview_camera_     = -1;
+        int floor_geom_          = -1;
+        bool placements_checked_ = false;
+        std::string failure_;  ///< why the simulation cannot go on; empty while it can
         struct Noise;
         std::unique_ptr<Noise> noise_;
     };
