@@ -75,7 +75,11 @@ namespace {
                          sim::World& world,
                          sim::Renderer& renderer,
                          module::platform::Lockstep& lockstep) {
-        std::filesystem::create_directories(folder);
+        std::error_code ec;
+        std::filesystem::create_directories(folder, ec);
+        if (ec) {
+            throw std::runtime_error("--render: cannot create the folder " + folder.string() + ": " + ec.message());
+        }
         lockstep.run_for(1.0);
         std::vector<std::string> written;
         std::vector<std::string> failed;

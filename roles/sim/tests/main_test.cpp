@@ -130,6 +130,13 @@ namespace {
         EXPECT_FALSE(std::filesystem::exists(temp.path / "pics/head_rgb.png"));
     }
 
+    TEST(SimRole, ARenderFolderThatCannotBeMadeIsStatus1NamingIt) {
+        const TempFolder temp("nodir");
+        const auto r = sim({"--world", empty_world(temp.path).string(), "--render", "/proc/kestrel_no_such/pics"});
+        EXPECT_EQ(r.status.code, 1) << r.err;
+        EXPECT_THAT(r.err, HasSubstr("sim: --render: cannot create the folder /proc/kestrel_no_such/pics: "));
+    }
+
     TEST(SimRole, AVideoWithAHostileNameIsWrittenAndRunsNoShell) {
         const TempFolder temp("video");
         const std::filesystem::path video = temp.path / "x'; touch INJECTED; echo '.mp4";
