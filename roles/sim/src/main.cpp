@@ -126,6 +126,12 @@ namespace {
                 r.joints = nugus::stand_pose();
             }
         }
+        // a run shorter than one physics step would simulate nothing and report success
+        if (o.seconds && *o.seconds < description.timestep) {
+            throw cli::UsageError("--seconds: expected at least one physics step (" +
+                                  std::to_string(description.timestep) + " s in " + o.world.string() + "), got " +
+                                  std::to_string(*o.seconds));
+        }
         sim::World world(description);
         sim::Renderer renderer(world);
 

@@ -79,6 +79,8 @@ namespace {
             {{"--seconds", "0"}, "got '0'"},
             {{"--seconds", "3601"}, "got '3601'"},
             {{"--seconds", "1e308"}, "got '1e308'"},
+            {{"--seconds", "1e-300"}, "sim: --seconds: expected at least one physics step"},
+            {{"--seconds", "0.001"}, "sim: --seconds: expected at least one physics step (0.002000 s in "},
             {{"--seconds", ""}, "got ''"},
             {{"--seconds", "+5"}, "got '+5'"},
             {{"--seconds", " 5"}, "got ' 5'"},
