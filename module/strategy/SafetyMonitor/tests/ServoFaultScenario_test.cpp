@@ -94,6 +94,19 @@ namespace kestrel::scenario {
             EXPECT_FALSE(r.player->said("play resumes")) << r.events;
         }
 
+        TEST(ServoFaultScenario, AHealthyWalkReportsNoFault) {
+            Scenario s(SEED, Eigen::Vector3d(0.15, 0.0, 0.0));
+            const Eigen::Vector3d start = s.world.Hft(0).translation();
+            s.run_for(RUN_FOR);
+            ASSERT_TRUE(s.player->health) << s.player->text();
+            for (const auto& servo : s.player->health->servos) {
+                EXPECT_EQ(servo.state, Health::State::OK) << s.player->text();
+            }
+            EXPECT_FALSE(s.player->said("ServoHealth: servo")) << s.player->text();
+            EXPECT_FALSE(s.player->said("SafetyMonitor")) << s.player->text();
+            EXPECT_GT((s.judge->rTFf - start).head<2>().norm(), 0.8) << s.player->text();
+        }
+
         TEST(ServoFaultScenario, ALegServoThatStopsAnsweringStopsTheWalkAndTheRobotStandsStill) {
             const Trial r = run(ServoID::L_KNEE, Kind::NO_ANSWER);
             // three reads of 10 ms without a status packet
