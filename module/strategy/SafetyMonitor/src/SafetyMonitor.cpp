@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <mutex>
 #include <string>
 
 #include "kestrel/config/Config.hpp"
@@ -74,6 +75,7 @@ namespace kestrel::module::strategy {
     struct SafetyMonitor::State {
         /// where the SafeStop is: the walk stopping, a posture script playing, holding it
         enum class Phase : std::uint8_t { STOPPING, POSTURE, HOLD };
+        std::mutex mutex;  // the health reaction, the provider and the configuration may run on different threads
         SafetyMonitorConfig config;
         std::vector<bool> stop_for = stop_mask(SafetyMonitorConfig{});
         std::vector<Health::Servo> last;  ///< the previous health, to log changes
@@ -88,35 +90,50 @@ namespace kestrel::module::strategy {
         auto state = state_;
         on<Configuration<SafetyMonitorConfig>>("SafetyMonitor.yaml")
             .then("configure", [state](const SafetyMonitorConfig& c) {
+                const std::lock_guard lock(state->mutex);
                 state->config   = c;
                 state->stop_for = stop_mask(c);
             });
 
         // the decision: a failing leg servo keeps a SafeStop above the play; other servos are only reported
         on<Trigger<Health>>().then("health", [this, state](const Health& health) {
-            State& s = *state;
-            s.last.resize(health.servos.size());
-            for (std::size_t i = 0; i < health.servos.size(); ++i) {
-                const Health::Servo& now = health.servos[i];
-                if (now.state != s.last[i].state && now.state != Health::State::OK &&
-                    (i >= s.stop_for.size() || !s.stop_for[i])) {
-                    log<WARN>("servo",
-                              servo_name(i, health.servos.size()),
-                              health_text(now),
-                              "is not one the robot stands on: it keeps playing");
+            // decided under the lock; the root task goes to the Director after it
+            std::unique_ptr<SafeStop> stop;
+            bool resume  = false;
+            int priority = 0;
+            {
+                const std::lock_guard lock(state->mutex);
+                State& s = *state;
+                s.last.resize(health.servos.size());
+                for (std::size_t i = 0; i < health.servos.size(); ++i) {
+                    const Health::Servo& now = health.servos[i];
+                    if (now.state != s.last[i].state && now.state != Health::State::OK &&
+                        (i >= s.stop_for.size() || !s.stop_for[i])) {
+                        log<WARN>("servo",
+                                  servo_name(i, health.servos.size()),
+                                  health_text(now),
+                                  "is not one the robot stands on: it keeps playing");
+                    }
+                }
+                s.last                      = health.servos;
+                const std::vector<int> legs = stopping_servos(s.config, s.stop_for, health);
+                if (!legs.empty() && !s.stopping) {
+                    s.stopping          = true;
+                    const auto first    = static_cast<std::size_t>(legs.front());
+                    const std::string r = health_text(health.servos[first]);
+                    log<WARN>(
+                        "servo", servo_name(first, health.servos.size()), r, ": stopping the play, standing still");
+                    stop     = std::make_unique<SafeStop>(SafeStop{legs.front(), r});
+                    priority = s.config.priority;
+                } else if (legs.empty() && s.stopping) {
+                    s.stopping = false;
+                    resume     = true;
+                    log<INFO>("the leg servos are healthy again: the play resumes");
                 }
             }
-            s.last                      = health.servos;
-            const std::vector<int> legs = stopping_servos(s.config, s.stop_for, health);
-            if (!legs.empty() && !s.stopping) {
-                s.stopping          = true;
-                const auto first    = static_cast<std::size_t>(legs.front());
-                const std::string r = health_text(health.servos[first]);
-                log<WARN>("servo", servo_name(first, health.servos.size()), r, ": stopping the play, standing still");
-                emit<Task>(std::make_unique<SafeStop>(SafeStop{legs.front(), r}), s.config.priority);
-            } else if (legs.empty() && s.stopping) {
-                s.stopping = false;
-                log<INFO>("the leg servos are healthy again: the play resumes");
+            if (stop) {
+                emit<Task>(std::move(stop), priority);
+            } else if (resume) {
                 emit<Task>(std::unique_ptr<SafeStop>());
             }
         });
@@ -133,6 +150,8 @@ namespace kestrel::module::strategy {
                                 const Uses<PlayScript>& script,
                                 const std::shared_ptr<const Sensors>& sensors,
                                 const std::shared_ptr<const WalkState>& walk) {
+                      // (the tasks emitted here join the provider's pack; the Director sees them after the return)
+                      const std::lock_guard lock(state->mutex);
                       State& s        = *state;
                       const auto now  = powerplant.clock().now();
                       const bool down = sensors && (sensors->stability == Stability::FALLEN ||
