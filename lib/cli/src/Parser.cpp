@@ -6,6 +6,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <sstream>
 #include <system_error>
@@ -354,7 +355,14 @@ namespace kestrel::cli {
             return EXIT_USAGE;
         }
         try {
-            return body();
+            const int status = body();
+            // results that never reached stdout (a full disk, a closed file) are not a success
+            std::cout.flush();
+            if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout) != 0) {
+                std::cerr << parser.tool() << ": cannot write the results to stdout\n";
+                return EXIT_FAILED;
+            }
+            return status;
         } catch (const UsageError& e) {
             std::cerr << parser.tool() << ": " << e.what() << "\n" << parser.usage_line() << "\n";
             return EXIT_USAGE;

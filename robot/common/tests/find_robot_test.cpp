@@ -30,6 +30,11 @@ namespace {
         }
     }
 
+    TEST(FindRobot, AnAnswerThatCannotBeWrittenIsNotASuccess) {
+        const auto r = process::run(process::make_command({KESTREL_FIND_ROBOT, "nugus"}, false, "/dev/full"));
+        EXPECT_EQ(r.code, 1);
+    }
+
     TEST(FindRobot, BadCommandLinesAreStatus64) {
         const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
             {{}, "kestrel_find_robot: ROBOT: missing (a non-empty robot name)"},
