@@ -70,7 +70,9 @@ namespace kestrel::sim {
                                      ? std::string("\\x") + "0123456789abcdef"[v >> 4] + "0123456789abcdef"[v & 15]
                                      : std::string(1, d);
                     }
-                    throw Error(where + " '" + shown + "': names must not hold control characters");
+                    std::string what = where;
+                    what.append(" '").append(shown).append("': names must not hold control characters");
+                    throw Error(what);
                 }
             }
         }

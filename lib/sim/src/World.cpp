@@ -408,7 +408,7 @@ namespace kestrel::sim {
             what  = "degree of freedom " + std::to_string(info);
         } else if (warning == mjWARN_BADCTRL && info >= 0 && info < model_->nu) {
             const char* n = mj_id2name(model_, mjOBJ_ACTUATOR, info);
-            joint         = model_->actuator_trnid[2 * info];
+            joint         = model_->actuator_trnid[2 * static_cast<std::ptrdiff_t>(info)];
             what          = std::string("actuator '") + (n == nullptr ? "?" : n) + "'";
         } else {
             return "";
@@ -831,8 +831,8 @@ namespace kestrel::sim {
             return os.str();
         }
         const Eigen::Map<const Eigen::Vector3d> p(data_->xpos + 3 * static_cast<std::ptrdiff_t>(root));
-        os << owner_of_body(body) << (root == model_->geom_bodyid[floor_geom_] ? "" : "") << " at (" << p.x() << ", "
-           << p.y() << ", " << p.z() << ") m (geom '" << (n == nullptr ? "?" : n) << "')";
+        os << owner_of_body(body) << " at (" << p.x() << ", " << p.y() << ", " << p.z() << ") m (geom '"
+           << (n == nullptr ? "?" : n) << "')";
         return os.str();
     }
 

@@ -356,7 +356,8 @@ namespace kestrel::sim {
                                          world.description().robot.model->link(0).name)
                                             .c_str());
             return world.model()->body_subtreemass[root] *
-                   Eigen::Map<const Eigen::Vector3d>(world.data()->subtree_linvel + 3 * root);
+                   Eigen::Map<const Eigen::Vector3d>(world.data()->subtree_linvel +
+                                                     3 * static_cast<std::ptrdiff_t>(root));
         }
 
         TEST(World, PushChangesTheMomentumByTheImpulse) {
