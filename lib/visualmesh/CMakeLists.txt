@@ -29,7 +29,7 @@ set_source_files_properties(bench/FmaPeakAvx512.cpp PROPERTIES COMPILE_OPTIONS "
 find_package(PNG REQUIRED)
 add_library(kestrel_visualmesh_drawtool STATIC tool/DrawTool.cpp)
 target_include_directories(kestrel_visualmesh_drawtool PUBLIC tool)
-target_link_libraries(kestrel_visualmesh_drawtool PUBLIC kestrel::visualmesh PRIVATE PNG::PNG yaml-cpp)
+target_link_libraries(kestrel_visualmesh_drawtool PUBLIC kestrel::visualmesh PRIVATE PNG::PNG kestrel::config)
 kestrel_defaults(kestrel_visualmesh_drawtool)
 kestrel_add_tool(visualmesh_draw SOURCES tool/visualmesh_draw.cpp DEPS kestrel_visualmesh_drawtool kestrel::cli)
 kestrel_add_test(visualmesh_drawtool SOURCES tests/DrawTool_test.cpp DEPS kestrel_visualmesh_drawtool)

@@ -19,6 +19,7 @@
 
 #include <gtest/gtest.h>
 
+#include "DrawTool.hpp"
 #include "SensorFilter.hpp"
 #include "Simulator.hpp"
 #include "Walk.hpp"
@@ -150,6 +151,10 @@ namespace kestrel::hostile::test {
         return std::uniform_int_distribution<std::size_t>(0, n == 0 ? 0 : n - 1)(rng);
     }
 
+    void flip_bit(char& c, std::size_t bit) {
+        c = static_cast<char>(static_cast<unsigned char>(c) ^ (1U << bit));
+    }
+
     std::vector<std::string> lines_of(const std::string& text) {
         std::vector<std::string> lines;
         std::istringstream in(text);
@@ -196,7 +201,7 @@ namespace kestrel::hostile::test {
             case 0: {
                 kind = "byte flip";
                 for (std::size_t n = 1 + pick(rng, 3); n > 0 && !text.empty(); --n) {
-                    text[pick(rng, text.size())] ^= static_cast<char>(1U << pick(rng, 8));
+                    flip_bit(text[pick(rng, text.size())], pick(rng, 8));
                 }
                 break;
             }
@@ -287,7 +292,7 @@ namespace kestrel::hostile::test {
             case 0:
                 kind = "byte flip";
                 for (std::size_t n = 1 + pick(rng, 4); n > 0 && !bytes.empty(); --n) {
-                    bytes[pick(rng, bytes.size())] ^= static_cast<char>(1U << pick(rng, 8));
+                    flip_bit(bytes[pick(rng, bytes.size())], pick(rng, 8));
                 }
                 break;
             case 1:
@@ -373,6 +378,12 @@ namespace kestrel::hostile::test {
                 "nugus.urdf (parser)", slurp(robot / "nugus.urdf"), dir_ / "parser.urdf", [f = dir_ / "parser.urdf"] {
                     (void)kinematics::parse_urdf_file(f);
                 }});
+            // visualmesh_draw's lens file (none is shipped: the fisheye of camera.yaml in the tool's keys)
+            targets_.push_back(Target{"lens.yaml",
+                                      "projection: equidistant\nwidth: 1280\nheight: 1024\nfocal_length: 412.5\n"
+                                      "fov: 3.141592653589793\ncentre: [0.0, 0.0]\nk: [0.0, 0.0]\n",
+                                      dir_ / "lens.yaml",
+                                      [f = dir_ / "lens.yaml"] { (void)visualmesh::tool::load_lens(f.string()); }});
             // a model file made by the project's own serialiser
             std::mt19937 rng(7);
             visualmesh::MeshSetParams mesh;

@@ -298,7 +298,7 @@ namespace kestrel::config {
         YAML::Node n          = map[k];
         if (!n) {
             if (required && document_->complete()) {
-                fail_at(child_path(key), "missing; expected " + expected);
+                fail_at(child_path(key), "missing; expected " + expected + misspelt(key));
             }
             return YAML::Node(YAML::NodeType::Undefined);
         }
@@ -306,6 +306,33 @@ namespace kestrel::config {
             fail_at(child_path(key), "no value; expected " + expected);
         }
         return n;
+    }
+
+    std::string Reader::misspelt(std::string_view key) const {
+        // a key of the mapping a letter or two away from the missing one: the typo behind the missing key
+        const auto distance = [](std::string_view a, std::string_view b) {
+            std::vector<std::size_t> row(b.size() + 1);
+            for (std::size_t j = 0; j <= b.size(); ++j) {
+                row[j] = j;
+            }
+            for (std::size_t i = 1; i <= a.size(); ++i) {
+                std::size_t diagonal = row[0];
+                row[0]               = i;
+                for (std::size_t j = 1; j <= b.size(); ++j) {
+                    const std::size_t up = row[j];
+                    row[j]   = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0U : 1U)});
+                    diagonal = up;
+                }
+            }
+            return row[b.size()];
+        };
+        for (const auto& kv : node_) {
+            const std::string& given = kv.first.Scalar();
+            if (given.size() <= 64 && key.size() <= 64 && !taken_.contains(given) && distance(given, key) <= 2) {
+                return " ('" + given + "' is given: a misspelling?)";
+            }
+        }
+        return "";
     }
 
     Reader& Reader::section(std::string_view key, const std::function<void(Reader&)>& read_section) {

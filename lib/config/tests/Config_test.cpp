@@ -68,7 +68,7 @@ namespace kestrel::config::test {
         void TearDown() override { std::filesystem::remove_all(dir_); }
 
         std::filesystem::path write(const std::string& name, const std::string& text) {
-            const auto path = dir_ / name;
+            auto path = dir_ / name;
             std::ofstream(path) << text;
             return path;
         }
@@ -223,6 +223,11 @@ gain_matrix: [[1, 2], [3, 4]]
                       read<Walk>(Document::from_string(std::string(FULL) + STEP + "servos: [{id: 1}]", "W.yaml"));
                   }),
                   "W.yaml: servos: given twice (lines 4 and 8); each key may appear once");
+        EXPECT_EQ(
+            error_of([] {
+                read<Walk>(Document::from_string(std::string(FULL) + "step: {heigth: 0.05, period: 0.5}", "Walk.yaml"));
+            }),
+            "Walk.yaml: step.height: missing; expected a number (m) ('heigth' is given: a misspelling?)");
         const std::string text = std::string(FULL) + STEP;
         EXPECT_NO_THROW(read<Walk>(Document::from_string(text, "Walk.yaml")));
     }
@@ -329,9 +334,13 @@ gain_matrix: [[1, 2], [3, 4]]
         // "billion laughs": each level repeats the one below ten times
         std::string bomb = "l0: &l0 [x, x, x, x, x, x, x, x, x, x]\n";
         for (int i = 1; i < 9; ++i) {
-            const std::string p = "l" + std::to_string(i - 1);
-            bomb += "l" + std::to_string(i) + ": &l" + std::to_string(i) + " [*" + p + ", *" + p + ", *" + p + ", *" +
-                    p + ", *" + p + ", *" + p + ", *" + p + ", *" + p + ", *" + p + ", *" + p + "]\n";
+            const std::string level = std::to_string(i);
+            const std::string below = std::to_string(i - 1);
+            bomb.append("l").append(level).append(": &l").append(level).append(" [");
+            for (int j = 0; j < 10; ++j) {
+                bomb.append(j == 0 ? "*l" : ", *l").append(below);
+            }
+            bomb += "]\n";
         }
         EXPECT_NE(error_of([&] { Document::from_string(bomb, "bomb.yaml"); }).find("expands to more than"),
                   std::string::npos);

@@ -402,7 +402,11 @@ namespace kestrel::kinematics {
         std::string text(static_cast<std::size_t>(size), '\0');
         in.read(text.data(), static_cast<std::streamsize>(text.size()));
         text.resize(static_cast<std::size_t>(in.gcount()));
-        return parse_urdf_string(text, path.string());
+        try {
+            return parse_urdf_string(text, path.string());
+        } catch (const std::bad_alloc&) {
+            throw ModelError(path.string() + ": too large to load (out of memory)");
+        }
     }
 
 }  // namespace kestrel::kinematics

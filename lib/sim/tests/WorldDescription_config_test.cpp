@@ -9,7 +9,7 @@ namespace kestrel::sim {
     namespace {
 
         WorldDescription parse(const std::string& yaml) {
-            return config::read<WorldDescription>(config::Document::from_string(yaml, "World.yaml"));
+            return config::read<WorldDescription>(config::Document::partial_from_string(yaml, "World.yaml"));
         }
 
         std::string rejection(const std::string& yaml) {
@@ -61,6 +61,23 @@ noise: {gyroscope: 0.01}
             EXPECT_NE(rejection("robots: [{prefix: a_}, {prefix: a_}]\n").find("used twice"), std::string::npos);
             EXPECT_NE(rejection("robots: [{team: red}]\n").find("prefix"), std::string::npos);
             EXPECT_NE(rejection("gravity: 3\n").find("gravity"), std::string::npos);
+        }
+
+        TEST(WorldDescriptionConfig, AWorldFileGivesEveryKeyButARobotsJoints) {
+            try {
+                (void)config::read<WorldDescription>(config::Document::from_string("timestep: 0.002\n", "W.yaml"));
+                FAIL() << "a partial world loaded";
+            } catch (const config::Error& e) {
+                EXPECT_EQ(std::string(e.what()), "W.yaml: field: missing; expected a mapping");
+            }
+            std::string many = "robots:\n";
+            for (int i = 0; i < 25; ++i) {
+                many += "  - {prefix: r" + std::to_string(i) + "_, team: red, pose: [0, 0, 0]}\n";
+            }
+            EXPECT_EQ(rejection(many), "World.yaml: robots: expected at most 24 elements, got 25");
+            EXPECT_EQ(rejection("field: {length: 1000, width: 600}\n"),
+                      "World.yaml: field.length: expected 1 .. 30 m, got 1000");
+            EXPECT_EQ(rejection("seed: 0640\n").find("World.yaml: seed: expected a non-negative decimal integer"), 0U);
         }
 
     }  // namespace

@@ -2,6 +2,7 @@
 #include "kestrel/visualmesh/MeshSet.hpp"
 
 #include <cmath>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -17,30 +18,30 @@ namespace kestrel::visualmesh {
             throw std::invalid_argument("MeshSet: max_error must be positive, got " +
                                         std::to_string(params_.max_error));
         }
-        const auto add = [&](double h) {
+        // the heights first (cheap), so a set that would hold too many meshes is refused before any is built
+        std::set<double> heights{params_.min_height, params_.max_height};
+        bisect(params_.min_height, params_.max_height, heights);
+        for (const double h : heights) {
             meshes_.try_emplace(h, MeshParams{params_.shape, h, params_.k, params_.max_distance, params_.model});
-        };
-        add(params_.min_height);
-        add(params_.max_height);
-        bisect(params_.min_height, params_.max_height);
+        }
     }
 
-    void MeshSet::bisect(double a, double b) {
+    void MeshSet::bisect(double a, double b, std::set<double>& heights) const {
         // a midpoint mesh is needed when either end mesh, used at the midpoint, is off by more than max_error
         const double h   = 0.5 * (a + b);
         const double k   = params_.k;
         const double e_a = std::abs(k - k * params_.shape.k_ratio(a, h));
         const double e_b = std::abs(k - k * params_.shape.k_ratio(b, h));
         if (e_a > params_.max_error || e_b > params_.max_error) {
-            if (meshes_.size() >= MAX_MESHES) {
+            if (heights.size() >= MAX_MESHES || !(h > a && h < b)) {
                 throw std::invalid_argument("MeshSet: max_error " + std::to_string(params_.max_error) + " over " +
                                             std::to_string(params_.min_height) + " .. " +
                                             std::to_string(params_.max_height) + " m needs more than " +
                                             std::to_string(MAX_MESHES) + " meshes; raise max_error");
             }
-            meshes_.try_emplace(h, MeshParams{params_.shape, h, params_.k, params_.max_distance, params_.model});
-            bisect(a, h);
-            bisect(h, b);
+            heights.insert(h);
+            bisect(a, h, heights);
+            bisect(h, b, heights);
         }
     }
 

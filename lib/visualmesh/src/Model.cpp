@@ -333,7 +333,11 @@ namespace kestrel::visualmesh {
             throw ModelError(path + ": cannot open the model file");
         }
         const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-        return parse_model(bytes, path);
+        try {
+            return parse_model(bytes, path);
+        } catch (const std::bad_alloc&) {
+            throw ModelError(path + ": too large to load (out of memory)");
+        }
     }
 
     std::vector<uint8_t> serialise_model(const Model& model) {

@@ -36,20 +36,51 @@ namespace kestrel::visualmesh::tool {
 
         TEST(DrawTool, LensErrorsNameTheKey) {
             EXPECT_EQ(error_of("projection: fisheye\nwidth: 1\nheight: 1\n"),
-                      "lens.yaml: projection: expected rectilinear, equidistant or equisolid, got fisheye");
-            EXPECT_NE(error_of("projection: equisolid\nwidth: 10\nheight: 10\nfocal: 3\n")
+                      "lens.yaml: projection: expected one of rectilinear, equidistant, equisolid, got 'fisheye'");
+            EXPECT_NE(error_of("projection: equisolid\nwidth: 10\nheight: 10\nfocal: 3\nfov: 1\nfocal_length: 3\n")
                           .find("lens.yaml: focal: unknown key"),
                       std::string::npos);
+            EXPECT_NE(error_of("projection: equisolid\nwidth: 10\nheight: 10\nfocal: 3\n")
+                          .find("lens.yaml: focal_length: missing"),
+                      std::string::npos);
             EXPECT_EQ(error_of("projection: equisolid\nwidth: 10\nheight: 10\nfocal_length: 3\n"),
-                      "lens.yaml: fov: missing (rad)");
+                      "lens.yaml: fov: missing; expected a number (rad)");
             EXPECT_EQ(error_of("projection: equisolid\nwidth: 10\nheight: 10\nfocal_length: abc\nfov: 1\n"),
-                      "lens.yaml: focal_length: expected a number");
+                      "lens.yaml: focal_length: expected a finite decimal number (px), got 'abc'");
             EXPECT_NE(error_of("projection: rectilinear\nwidth: 10\nheight: 10\nfocal_length: 3\nfov: 3.5\n")
                           .find("fov must be"),
                       std::string::npos);
             EXPECT_NE(error_of("projection: rectilinear\nwidth: 10\nheight: 10\nfocal_length: 3\nfov: 1\ncentre: 4\n")
-                          .find("centre: expected a list"),
+                          .find("centre: expected a sequence of 2 values"),
                       std::string::npos);
+        }
+
+        TEST(DrawTool, LensFilesFollowTheConfigurationRules) {
+            // sizes are range-checked before any cast: no -2147483648 in the message
+            EXPECT_EQ(
+                error_of("projection: equisolid\nwidth: 1e10\nheight: 10\nfocal_length: 3\nfov: 1\n"),
+                "lens.yaml: width: expected a decimal integer (px) (digits with an optional '-', no leading zero, "
+                "'+' or base prefix), got '1e10'");
+            EXPECT_EQ(error_of("projection: equisolid\nwidth: 99999999\nheight: 10\nfocal_length: 3\nfov: 1\n"),
+                      "lens.yaml: width: expected 1 .. 16384 px, got 99999999");
+            EXPECT_EQ(error_of("projection: equisolid\nwidth: 10\nwidth: 20\nheight: 10\nfocal_length: 3\nfov: 1\n"),
+                      "lens.yaml: width: given twice (lines 2 and 3); each key may appear once");
+            EXPECT_EQ(
+                error_of("projection: equisolid\nwidth: 0640\nheight: 10\nfocal_length: 3\nfov: 1\n").find("0640"),
+                std::string("lens.yaml: width: expected a decimal integer (px) (digits with an optional '-', no "
+                            "leading zero, '+' or base prefix), got '")
+                    .size());
+            EXPECT_EQ(error_of("projection: equisolid\nwidth:\nheight: 10\nfocal_length: 3\nfov: 1\n"),
+                      "lens.yaml: width: no value; expected an integer (px)");
+            const auto dir = std::filesystem::temp_directory_path() / "kestrel_lens_dir.yaml";
+            std::filesystem::create_directories(dir);
+            try {
+                (void)load_lens(dir.string());
+                ADD_FAILURE() << "a directory loaded as a lens";
+            } catch (const std::runtime_error& e) {
+                EXPECT_EQ(std::string(e.what()), dir.string() + ": is a directory, expected a YAML file");
+            }
+            std::filesystem::remove_all(dir);
         }
 
         TEST(DrawTool, PoseFromMatrixRejectsNonRigid) {

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -42,6 +43,16 @@ namespace kestrel::visualmesh {
                          std::invalid_argument);
             EXPECT_THROW(MeshSet(MeshSetParams{BALL, 0.5, 1.0, 6.0, 0.0, 3.0, MeshModel::RING6}),
                          std::invalid_argument);
+        }
+
+        TEST(MeshSet, TheMeshCountIsBoundedBeforeAnyMeshIsBuilt) {
+            // a tiny max_error over a wide height range would ask for millions of meshes
+            try {
+                const MeshSet set(MeshSetParams{BALL, 0.05, 10.0, 6.0, 1e-9, 3.0, MeshModel::RING6});
+                FAIL() << "built " << set.size() << " meshes";
+            } catch (const std::invalid_argument& e) {
+                EXPECT_NE(std::string(e.what()).find("needs more than 256 meshes"), std::string::npos) << e.what();
+            }
         }
 
     }  // namespace

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "kestrel/visualmesh/Model.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -150,8 +151,42 @@ namespace kestrel::visualmesh {
                 load_model("/nonexistent/net.vmm");
                 FAIL() << "no error";
             } catch (const ModelError& e) {
-                EXPECT_EQ(std::string(e.what()), "/nonexistent/net.vmm: cannot open the model file");
+                EXPECT_EQ(std::string(e.what()), "/nonexistent/net.vmm: no such file");
             }
+            const auto dir = std::filesystem::temp_directory_path() / "kestrel_model_dir.vmm";
+            std::filesystem::create_directories(dir);
+            try {
+                load_model(dir.string());
+                ADD_FAILURE() << "a directory loaded as a model";
+            } catch (const ModelError& e) {
+                EXPECT_EQ(std::string(e.what()), dir.string() + ": is a directory, expected a model file");
+            }
+            std::filesystem::remove_all(dir);
+        }
+
+        TEST(Model, MeshParametersThatAskForUnboundedMemoryAreRefused) {
+            std::mt19937 rng(7);
+            const auto problem = [&](auto change) {
+                Model m = nubots_sized(rng);
+                change(m.mesh);
+                return validate(m);
+            };
+            EXPECT_EQ(problem([](MeshSetParams& p) { p.max_error = 1e-9; }),
+                      "mesh: max_error must be at least 0.01, got 1e-09");
+            EXPECT_EQ(problem([](MeshSetParams& p) { p.max_height = 1e6; }),
+                      "mesh: heights must lie in 0.01 .. 10 m, got 0.4 .. 1e+06");
+            EXPECT_EQ(problem([](MeshSetParams& p) { p.max_distance = 1e4; }),
+                      "mesh: max_distance must be in (0, 100] m, got 10000");
+            EXPECT_EQ(problem([](MeshSetParams& p) { p.k = 1e4; }),
+                      "geometry: intersections must be at most 50, got 10000");
+            EXPECT_EQ(problem([](MeshSetParams& p) { p.max_error = std::nan(""); }),
+                      "mesh: max_error must be at least 0.01, got nan");
+            // the bounds hold on a file too: parse_model validates
+            Model m           = nubots_sized(rng);
+            auto bytes        = serialise_model(m);
+            const double tiny = 1e-9;
+            std::memcpy(bytes.data() + 12 + 8 * 4, &tiny, sizeof tiny);  // mesh.max_error
+            EXPECT_EQ(error_of(bytes), "net.vmm: mesh: max_error must be at least 0.01, got 1e-09");
         }
 
     }  // namespace

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -11,127 +12,91 @@
 #include <png.h>
 
 #include <Eigen/Geometry>
-#include <yaml-cpp/yaml.h>
+
+#include "kestrel/config/Config.hpp"
 
 namespace kestrel::visualmesh::tool {
 
     namespace {
 
-        double number_at(const YAML::Node& root, const std::string& key, const std::string& name) {
-            try {
-                return root[key].as<double>();
-            } catch (const YAML::Exception&) {
-                throw std::runtime_error(name + ": " + key + ": expected a number");
-            }
-        }
+        constexpr int MAX_SIDE = 16384;  ///< px, a lens image's width and height
 
-        // an image side: a whole number of pixels, range-checked before any cast (no -2147483648 in messages)
-        int side_at(const YAML::Node& root, const std::string& key, const std::string& name) {
-            constexpr double MAX_SIDE = 16384.0;  // px
-            const double v            = number_at(root, key, name);
-            if (!(v >= 1.0 && v <= MAX_SIDE) || v != std::floor(v)) {
-                std::ostringstream s;
-                s << name << ": " << key << ": expected a whole number of pixels in 1 .. " << MAX_SIDE << ", got "
-                  << root[key].Scalar();
-                throw std::runtime_error(s.str());
-            }
-            return static_cast<int>(v);
-        }
+        // a lens file as written; focal_length or horizontal_fov, fov, centre and k are optional (see read())
+        struct LensText {
+            Projection projection = Projection::RECTILINEAR;
+            int width             = 0;
+            int height            = 0;
+            std::optional<double> focal_length;
+            std::optional<double> horizontal_fov;
+            std::optional<double> fov;
+            std::array<double, 2> centre{0.0, 0.0};  // left out: the image centre
+            std::array<double, 2> k{0.0, 0.0};       // left out: no distortion
+        };
 
-        std::array<double, 2> pair_at(const YAML::Node& root, const std::string& key, const std::string& name) {
-            const YAML::Node node = root[key];
-            if (!node.IsSequence() || node.size() != 2) {
-                throw std::runtime_error(name + ": " + key + ": expected a list of two numbers");
+        void read(config::Reader& r, LensText& l) {
+            r.field("projection",
+                    l.projection,
+                    {{"rectilinear", Projection::RECTILINEAR},
+                     {"equidistant", Projection::EQUIDISTANT},
+                     {"equisolid", Projection::EQUISOLID}})
+                .field("width", l.width, config::Range{1, MAX_SIDE}, "px")
+                .field("height", l.height, config::Range{1, MAX_SIDE}, "px");
+            // the alternatives: a rectilinear lens by its horizontal field of view, any lens by focal length + fov
+            double value = 0.0;
+            if (r.has("horizontal_fov")) {
+                r.optional("horizontal_fov", value, config::Range{1e-3, 3.14159}, "rad");
+                l.horizontal_fov = value;
             }
-            try {
-                return {node[0].as<double>(), node[1].as<double>()};
-            } catch (const YAML::Exception&) {
-                throw std::runtime_error(name + ": " + key + ": expected a list of two numbers");
+            if (r.has("focal_length")) {
+                r.optional("focal_length", value, config::Range{1e-3, 1e6}, "px");
+                l.focal_length = value;
+            }
+            if (r.has("fov")) {
+                r.optional("fov", value, "rad");
+                l.fov = value;
+            }
+            r.optional("centre", l.centre, config::Range{-1e5, 1e5}, "px").optional("k", l.k);
+            if (l.horizontal_fov && (l.projection != Projection::RECTILINEAR || l.focal_length)) {
+                r.fail("horizontal_fov", "only for rectilinear lenses, instead of focal_length");
+            }
+            if (!l.horizontal_fov && !l.focal_length) {
+                r.fail("focal_length", "missing; expected a number (px), or horizontal_fov for a rectilinear lens");
+            }
+            if (!l.horizontal_fov && !l.fov) {
+                r.fail("fov", "missing; expected a number (rad)");
             }
         }
 
     }  // namespace
 
     Lens parse_lens(const std::string& text, const std::string& name) {
-        YAML::Node root;
-        try {
-            root = YAML::Load(text);
-        } catch (const YAML::Exception& e) {
-            throw std::runtime_error(name + ": not valid YAML: " + e.what());
-        }
-        if (!root.IsMap()) {
-            throw std::runtime_error(name + ": expected a map of lens parameters");
-        }
-        // every key is known; a typo is an error, not a silent default
-        const std::set<std::string> known{
-            "projection", "width", "height", "focal_length", "horizontal_fov", "centre", "k", "fov"};
-        for (const auto& entry : root) {
-            const auto key = entry.first.as<std::string>();
-            if (known.count(key) == 0) {
-                // NOLINTNEXTLINE(performance-inefficient-string-concatenation): the error path, run once
-                throw std::runtime_error(name + ": " + key +
-                                         ": unknown key (expected projection, width, height, focal_length or "
-                                         "horizontal_fov, centre, k, fov)");
-            }
-        }
-        for (const char* key : {"projection", "width", "height"}) {
-            if (!root[key]) {
-                throw std::runtime_error(name + ": " + key + ": missing");
-            }
-        }
-        const auto projection = root["projection"].as<std::string>();
+        const auto doc = config::Document::from_string(text, name);
+        const auto l   = config::read<LensText>(doc);
         Lens lens;
-        if (projection == "rectilinear") {
-            lens.projection = Projection::RECTILINEAR;
-        } else if (projection == "equidistant") {
-            lens.projection = Projection::EQUIDISTANT;
-        } else if (projection == "equisolid") {
-            lens.projection = Projection::EQUISOLID;
-        } else {
-            throw std::runtime_error(name + ": projection: expected rectilinear, equidistant or equisolid, got " +
-                                     projection);
-        }
-        lens.width  = side_at(root, "width", name);
-        lens.height = side_at(root, "height", name);
-        if (root["horizontal_fov"]) {
-            if (lens.projection != Projection::RECTILINEAR || root["focal_length"]) {
-                throw std::runtime_error(name +
-                                         ": horizontal_fov: only for rectilinear lenses, instead of focal_length");
-            }
-            const Lens r      = rectilinear_lens(lens.width, lens.height, number_at(root, "horizontal_fov", name));
+        lens.projection = l.projection;
+        lens.width      = l.width;
+        lens.height     = l.height;
+        if (l.horizontal_fov) {
+            const Lens r      = rectilinear_lens(lens.width, lens.height, *l.horizontal_fov);
             lens.focal_length = r.focal_length;
             lens.fov          = r.fov;
         } else {
-            if (!root["focal_length"]) {
-                throw std::runtime_error(name + ": focal_length: missing (px)");
-            }
-            lens.focal_length = number_at(root, "focal_length", name);
+            lens.focal_length = *l.focal_length;
         }
-        if (root["fov"]) {
-            lens.fov = number_at(root, "fov", name);
-        } else if (!root["horizontal_fov"]) {
-            throw std::runtime_error(name + ": fov: missing (rad)");
+        if (l.fov) {
+            lens.fov = *l.fov;
         }
-        if (root["centre"]) {
-            lens.centre = pair_at(root, "centre", name);
-        }
-        if (root["k"]) {
-            lens.k = pair_at(root, "k", name);
-        }
+        lens.centre = l.centre;
+        lens.k      = l.k;
         if (std::string error = validate(lens); !error.empty()) {
-            throw std::runtime_error(name + ": " + error);
+            throw config::Error(name, "", error);
         }
         return lens;
     }
 
     Lens load_lens(const std::string& path) {
-        std::ifstream file(path);
-        if (!file) {
-            throw std::runtime_error(path + ": cannot open the lens file");
-        }
-        std::stringstream text;
-        text << file.rdbuf();
-        return parse_lens(text.str(), path);
+        const std::string text = config::read_text(path);
+        return parse_lens(text, path);
     }
 
     Eigen::Matrix4d pose_from_angles(double height, double yaw, double pitch, double roll) {

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <map>
+#include <new>
 #include <numbers>
 #include <optional>
 #include <set>
@@ -331,105 +332,123 @@ namespace kestrel::robot {
 
     }  // namespace
 
+    namespace {
+        sim::RobotSpec load_robot_files(const std::filesystem::path& folder);
+    }  // namespace
+
     sim::RobotSpec load_robot(const std::filesystem::path& folder) {
-        // robot.yaml names the other files
-        const std::filesystem::path manifest_file = folder / "robot.yaml";
-        const auto manifest                       = config::read_file<Manifest>(manifest_file);
-
-        // the URDF through the project's one URDF reader; its message (file:line, element) names the problem
-        sim::RobotSpec spec;
+        // the bounds on every file keep allocations small; a failed one still names the robot's files
         try {
-            spec.model =
-                std::make_shared<const kinematics::RobotModel>(kinematics::parse_urdf_file(folder / manifest.urdf));
-        } catch (const kinematics::ModelError& e) {
-            fail(manifest_file, "urdf", e.what());
+            return load_robot_files(folder);
+        } catch (const std::bad_alloc&) {
+            throw config::Error((folder / "robot.yaml").string(), "", "too large to load (out of memory)");
         }
-        const kinematics::RobotModel& model = *spec.model;
-        const std::string urdf_name         = manifest.urdf;
-
-        // the links robot.yaml names
-        const auto link_of = [&](const std::string& key, const std::string& link) {
-            if (!model.find_link(link)) {
-                fail(manifest_file, key, "'" + link + "' is not a link of " + urdf_name);
-            }
-        };
-        link_of("imu_link", manifest.imu_link);
-        for (std::size_t side = 0; side < 2; ++side) {
-            link_of("foot_links[" + std::to_string(side) + "]", manifest.foot_links[side]);
-            link_of("sole_links[" + std::to_string(side) + "]", manifest.sole_links[side]);
-        }
-        spec.imu_link      = manifest.imu_link;
-        spec.foot_links    = manifest.foot_links;
-        spec.sole_links    = manifest.sole_links;
-        spec.foot_friction = manifest.foot_friction;
-
-        // the servos in servo order: each drives a hinge of the URDF within that joint's limits
-        const std::filesystem::path servos_file = folder / manifest.servos;
-        const auto table                        = config::read_file<ServoTable>(servos_file);
-        for (std::size_t i = 0; i < table.servos.size(); ++i) {
-            const ServoRow& s       = table.servos[i];
-            const std::string where = "servos[" + std::to_string(i) + "]";
-            const auto link         = model.find_joint_link(s.joint);
-            if (!link || model.link(*link).joint_type == kinematics::JointType::FIXED) {
-                fail(servos_file, where + ".joint", "'" + s.joint + "' is not a moving joint of " + urdf_name);
-            }
-            const kinematics::JointLimits& limits = model.link(*link).limits;
-            if (s.lower < limits.lower - 1e-9 || s.upper > limits.upper + 1e-9) {
-                fail(servos_file,
-                     where,
-                     "range " + std::to_string(s.lower) + " .. " + std::to_string(s.upper) +
-                         " rad lies outside the URDF limits of '" + s.joint + "' (" + std::to_string(limits.lower) +
-                         " .. " + std::to_string(limits.upper) + ")");
-            }
-            spec.servos.push_back({s.name, s.joint, table.models.at(s.model).sim->parameters, s.lower, s.upper});
-        }
-        spec.encoder_resolution = table.encoder.resolution;
-
-        // the camera: its link, where camera.yaml says it is (the URDF is the truth), and its lens
-        const std::filesystem::path camera_file = folder / manifest.camera;
-        const auto camera                       = config::read_file<Camera>(camera_file);
-        const auto camera_link                  = model.find_link(camera.frame);
-        if (!camera_link) {
-            fail(camera_file, "frame", "'" + camera.frame + "' is not a link of " + urdf_name);
-        }
-        const kinematics::Link& c = model.link(*camera_link);
-        if (!camera.parent.empty() && (c.parent < 0 || model.link(c.parent).name != camera.parent)) {
-            fail(camera_file,
-                 "parent",
-                 "'" + camera.frame + "' is fixed to '" + (c.parent < 0 ? std::string() : model.link(c.parent).name) +
-                     "' in " + urdf_name + ", not to '" + camera.parent + "'");
-        }
-        if (camera.pose_in_parent) {
-            const Eigen::Vector3d xyz(camera.pose_in_parent->xyz.data());
-            if ((c.rJPp - xyz).norm() > POSE_TOLERANCE) {
-                fail(
-                    camera_file, "pose_in_parent.xyz", urdf_name + " has " + vec(c.rJPp) + " m, this file " + vec(xyz));
-            }
-            if ((c.Rpj - from_rpy(camera.pose_in_parent->rpy)).norm() > POSE_TOLERANCE) {
-                fail(camera_file,
-                     "pose_in_parent.rpy",
-                     "is not the orientation of joint '" + c.joint_name + "' in " + urdf_name);
-            }
-        }
-        if (camera.zero_pose_in_torso) {
-            kinematics::KinematicsData data(model);
-            kinematics::forward_kinematics(model, data, model.neutral_configuration());
-            const Eigen::Isometry3d Htc = kinematics::link_pose(data, *camera_link);
-            const Eigen::Vector3d xyz(camera.zero_pose_in_torso->xyz.data());
-            if ((Htc.translation() - xyz).norm() > POSE_TOLERANCE) {
-                fail(camera_file,
-                     "zero_pose_in_torso.xyz",
-                     urdf_name + " puts the camera at " + vec(Htc.translation()) + " m, this file at " + vec(xyz));
-            }
-            const Eigen::Matrix3d Rtc =
-                Eigen::AngleAxisd(camera.zero_pose_in_torso->pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
-            if ((Htc.linear() - Rtc).norm() > POSE_TOLERANCE) {
-                fail(camera_file, "zero_pose_in_torso.pitch", "is not the camera's orientation in " + urdf_name);
-            }
-        }
-        spec.camera_link = camera.frame;
-        spec.lens        = camera.lens.lens;
-        return spec;
     }
+
+    namespace {
+        sim::RobotSpec load_robot_files(const std::filesystem::path& folder) {
+            // robot.yaml names the other files
+            const std::filesystem::path manifest_file = folder / "robot.yaml";
+            const auto manifest                       = config::read_file<Manifest>(manifest_file);
+
+            // the URDF through the project's one URDF reader; its message (file:line, element) names the problem
+            sim::RobotSpec spec;
+            try {
+                spec.model =
+                    std::make_shared<const kinematics::RobotModel>(kinematics::parse_urdf_file(folder / manifest.urdf));
+            } catch (const kinematics::ModelError& e) {
+                fail(manifest_file, "urdf", e.what());
+            }
+            const kinematics::RobotModel& model = *spec.model;
+            const std::string urdf_name         = manifest.urdf;
+
+            // the links robot.yaml names
+            const auto link_of = [&](const std::string& key, const std::string& link) {
+                if (!model.find_link(link)) {
+                    fail(manifest_file, key, "'" + link + "' is not a link of " + urdf_name);
+                }
+            };
+            link_of("imu_link", manifest.imu_link);
+            for (std::size_t side = 0; side < 2; ++side) {
+                link_of("foot_links[" + std::to_string(side) + "]", manifest.foot_links[side]);
+                link_of("sole_links[" + std::to_string(side) + "]", manifest.sole_links[side]);
+            }
+            spec.imu_link      = manifest.imu_link;
+            spec.foot_links    = manifest.foot_links;
+            spec.sole_links    = manifest.sole_links;
+            spec.foot_friction = manifest.foot_friction;
+
+            // the servos in servo order: each drives a hinge of the URDF within that joint's limits
+            const std::filesystem::path servos_file = folder / manifest.servos;
+            const auto table                        = config::read_file<ServoTable>(servos_file);
+            for (std::size_t i = 0; i < table.servos.size(); ++i) {
+                const ServoRow& s       = table.servos[i];
+                const std::string where = "servos[" + std::to_string(i) + "]";
+                const auto link         = model.find_joint_link(s.joint);
+                if (!link || model.link(*link).joint_type == kinematics::JointType::FIXED) {
+                    fail(servos_file, where + ".joint", "'" + s.joint + "' is not a moving joint of " + urdf_name);
+                }
+                const kinematics::JointLimits& limits = model.link(*link).limits;
+                if (s.lower < limits.lower - 1e-9 || s.upper > limits.upper + 1e-9) {
+                    fail(servos_file,
+                         where,
+                         "range " + std::to_string(s.lower) + " .. " + std::to_string(s.upper) +
+                             " rad lies outside the URDF limits of '" + s.joint + "' (" + std::to_string(limits.lower) +
+                             " .. " + std::to_string(limits.upper) + ")");
+                }
+                spec.servos.push_back({s.name, s.joint, table.models.at(s.model).sim->parameters, s.lower, s.upper});
+            }
+            spec.encoder_resolution = table.encoder.resolution;
+
+            // the camera: its link, where camera.yaml says it is (the URDF is the truth), and its lens
+            const std::filesystem::path camera_file = folder / manifest.camera;
+            const auto camera                       = config::read_file<Camera>(camera_file);
+            const auto camera_link                  = model.find_link(camera.frame);
+            if (!camera_link) {
+                fail(camera_file, "frame", "'" + camera.frame + "' is not a link of " + urdf_name);
+            }
+            const kinematics::Link& c = model.link(*camera_link);
+            if (!camera.parent.empty() && (c.parent < 0 || model.link(c.parent).name != camera.parent)) {
+                fail(camera_file,
+                     "parent",
+                     "'" + camera.frame + "' is fixed to '" +
+                         (c.parent < 0 ? std::string() : model.link(c.parent).name) + "' in " + urdf_name +
+                         ", not to '" + camera.parent + "'");
+            }
+            if (camera.pose_in_parent) {
+                const Eigen::Vector3d xyz(camera.pose_in_parent->xyz.data());
+                if ((c.rJPp - xyz).norm() > POSE_TOLERANCE) {
+                    fail(camera_file,
+                         "pose_in_parent.xyz",
+                         urdf_name + " has " + vec(c.rJPp) + " m, this file " + vec(xyz));
+                }
+                if ((c.Rpj - from_rpy(camera.pose_in_parent->rpy)).norm() > POSE_TOLERANCE) {
+                    fail(camera_file,
+                         "pose_in_parent.rpy",
+                         "is not the orientation of joint '" + c.joint_name + "' in " + urdf_name);
+                }
+            }
+            if (camera.zero_pose_in_torso) {
+                kinematics::KinematicsData data(model);
+                kinematics::forward_kinematics(model, data, model.neutral_configuration());
+                const Eigen::Isometry3d Htc = kinematics::link_pose(data, *camera_link);
+                const Eigen::Vector3d xyz(camera.zero_pose_in_torso->xyz.data());
+                if ((Htc.translation() - xyz).norm() > POSE_TOLERANCE) {
+                    fail(camera_file,
+                         "zero_pose_in_torso.xyz",
+                         urdf_name + " puts the camera at " + vec(Htc.translation()) + " m, this file at " + vec(xyz));
+                }
+                const Eigen::Matrix3d Rtc =
+                    Eigen::AngleAxisd(camera.zero_pose_in_torso->pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
+                if ((Htc.linear() - Rtc).norm() > POSE_TOLERANCE) {
+                    fail(camera_file, "zero_pose_in_torso.pitch", "is not the camera's orientation in " + urdf_name);
+                }
+            }
+            spec.camera_link = camera.frame;
+            spec.lens        = camera.lens.lens;
+            return spec;
+        }
+
+    }  // namespace
 
 }  // namespace kestrel::robot

@@ -195,6 +195,40 @@ namespace kestrel::robot {
                 "camera.yaml: lens.projection: expected one of rectilinear, equidistant, equisolid, got 'pinhole'");
         }
 
+        TEST(RobotLoader, TheFilesFollowTheConfigurationRules) {
+            // every key the loader reads is given; the few optional ones are declared in the loader
+            EXPECT_EQ(load_error("robot.yaml", "foot_friction: 0.9", ""),
+                      "robot.yaml: foot_friction: missing; expected a number");
+            EXPECT_EQ(load_error("servos.yaml", "zero_count: 512", "zero_count:"),
+                      "servos.yaml: encoder.zero_count: no value; expected an integer");
+            EXPECT_EQ(load_error("servos.yaml", "zero_count: 512", "zero_count: 0512"),
+                      "servos.yaml: encoder.zero_count: expected a decimal integer (digits with an optional '-', no "
+                      "leading zero, '+' or base prefix), got '0512'");
+            EXPECT_EQ(load_error("servos.yaml", "zero_count: 512", "zero_count: 512\n  zero_count: 100"),
+                      "servos.yaml: encoder.zero_count: given twice (lines 5 and 6); each key may appear once");
+            // lens sizes are checked as integers in range before any use: no double-to-int cast in the message
+            EXPECT_EQ(load_error("camera.yaml", "width: 320 ", "width: 1e10 "),
+                      "camera.yaml: lens.width: expected a decimal integer (px) (digits with an optional '-', no "
+                      "leading zero, '+' or base prefix), got '1e10'");
+            EXPECT_EQ(load_error("camera.yaml", "width: 320 ", "width: 3000000000 "),
+                      "camera.yaml: lens.width: expected an integer that fits its type, got 3000000000");
+            EXPECT_EQ(load_error("camera.yaml", "height: 240 ", "height: 100000 "),
+                      "camera.yaml: lens.height: expected 16 .. 4096 px, got 100000");
+            EXPECT_EQ(load_error("camera.yaml", "lens:", "? [lens]\n:"),
+                      "camera.yaml: at line 8, column 3: a key must be a plain name, got a sequence");
+        }
+
+        TEST(RobotLoader, AFolderAsAFileIsNamed) {
+            const EditedCopy copy("robot.yaml", "servos: servos.yaml", "servos: .");
+            try {
+                load_robot(copy.folder);
+                FAIL() << "a folder read as servos.yaml";
+            } catch (const config::Error& e) {
+                EXPECT_EQ(std::string(e.what()),
+                          (copy.folder / ".").string() + ": is a directory, expected a YAML file");
+            }
+        }
+
         TEST(RobotLoader, AMissingFolderNamesRobotYaml) {
             try {
                 load_robot("/nonexistent/robot");

@@ -80,10 +80,10 @@ namespace kestrel::module::actuation {
                                                "  - duration: 0.2\n"
                                                "    targets:\n"
                                                "      - { servo: HEAD_PITCH, position: 0.5, gain: 0.8 }\n"
-                                               "      - { servo: R_KNEE, position: 1.0 }\n"
+                                               "      - { servo: R_KNEE, position: 1.0, gain: 1.0 }\n"
                                                "  - duration: 0.3\n"
                                                "    targets:\n"
-                                               "      - { servo: HEAD_PITCH, position: -0.2, torque: 0.0 }\n";
+                                               "      - { servo: HEAD_PITCH, position: -0.2, gain: 1.0, torque: 0.0 }\n";
             return dir;
         }
 

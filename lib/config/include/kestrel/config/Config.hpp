@@ -260,6 +260,8 @@ namespace kestrel::config {
         // the value of `key`; absent: an Error when `required` in a complete document, else an undefined node
         YAML::Node take(std::string_view key, const std::string& expected, bool required);
         std::string child_path(std::string_view key) const;
+        // " ('heigth' is given: a misspelling?)" when a key of this mapping is a letter or two from `key`
+        std::string misspelt(std::string_view key) const;
         [[noreturn]] void fail_at(const std::string& path, std::string_view problem) const;
         std::string scalar(const YAML::Node& n, const std::string& path, std::string_view expected) const;
         static std::string describe(const YAML::Node& n);

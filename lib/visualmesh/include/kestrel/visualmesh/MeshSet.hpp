@@ -7,6 +7,7 @@
 /// max_error. Meshes are owned here, built once, and handed out by const reference; they are never copied.
 
 #include <map>
+#include <set>
 #include <vector>
 
 #include "kestrel/visualmesh/Mesh.hpp"
@@ -41,7 +42,7 @@ namespace kestrel::visualmesh {
         [[nodiscard]] const MeshSetParams& params() const { return params_; }
 
     private:
-        void bisect(double a, double b);
+        void bisect(double a, double b, std::set<double>& heights) const;
 
         MeshSetParams params_;
         std::map<double, Mesh> meshes_;
