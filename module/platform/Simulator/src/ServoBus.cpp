@@ -86,11 +86,11 @@ namespace kestrel::module::platform {
         return 1.0 - std::clamp(f, 0.0, 1.0) * (1.0 - config_.minimum_torque);
     }
 
-    sim::ServoTarget ServoBus::effective(const Servo& s) const {
-        const double t       = torque(static_cast<int>(&s - servos_.data()));
-        sim::ServoTarget out = s.goal;
+    sim::ServoTarget ServoBus::effective(std::size_t i) const {
+        const double t       = torque(static_cast<int>(i));
+        sim::ServoTarget out = servos_[i].goal;
         out.gain *= t;
-        out.torque_enabled = s.goal.torque_enabled && t > 0.0;
+        out.torque_enabled = servos_[i].goal.torque_enabled && t > 0.0;
         return out;
     }
 
@@ -102,7 +102,7 @@ namespace kestrel::module::platform {
         }
         s.goal                     = target;
         s.has_goal                 = true;
-        const sim::ServoTarget out = effective(s);
+        const sim::ServoTarget out = effective(static_cast<std::size_t>(servo));
         s.applied_torque           = torque(servo);
         return out;
     }
@@ -138,7 +138,7 @@ namespace kestrel::module::platform {
             const bool was_set = std::find(changed.begin(), changed.end(), i) != changed.end();
             if (was_set || edge || std::abs(t - s.applied_torque) >= TORQUE_STEP) {
                 s.applied_torque = t;
-                out.emplace_back(static_cast<int>(i), effective(s));
+                out.emplace_back(static_cast<int>(i), effective(i));
             }
         }
         return out;

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "kestrel/framework/Clock.hpp"
@@ -68,7 +70,8 @@ namespace kestrel::module::platform {
             bool answered   = false;
             int missed      = 0;
         };
-        [[nodiscard]] sim::ServoTarget effective(const Servo& s) const;
+        /// what servo `i`'s last goal makes it do now (its torque applied)
+        [[nodiscard]] sim::ServoTarget effective(std::size_t i) const;
         void begin(Servo& s, const message::platform::InjectServoFault& fault);
 
         ServoBusConfig config_;
