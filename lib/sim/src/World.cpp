@@ -843,12 +843,13 @@ namespace kestrel::sim {
         check_warnings(data_->time, true);
         for (int i = 0; i < data_->ncon; ++i) {
             const mjContact& c = data_->contact[i];
-            if (c.dist < -MAX_PLACEMENT_OVERLAP) {
+            const bool floor   = c.geom1 == floor_geom_ || c.geom2 == floor_geom_;
+            const double limit = floor ? MAX_FLOOR_PENETRATION : MAX_PLACEMENT_OVERLAP;
+            if (c.dist < -limit) {
                 std::ostringstream os;
                 os.precision(3);
                 os << "world placement: " << describe_geom(c.geom1) << " and " << describe_geom(c.geom2)
-                   << " overlap by " << -c.dist << " m (at most " << MAX_PLACEMENT_OVERLAP
-                   << " m is allowed); place them apart";
+                   << " overlap by " << -c.dist << " m (at most " << limit << " m is allowed); place them apart";
                 throw Error(os.str());
             }
         }

@@ -111,11 +111,12 @@ namespace kestrel::sim {
         /// the ground, lower than the radius less MAX_PLACEMENT_OVERLAP or above MAX_HEIGHT, or a velocity that is not
         /// finite or above MAX_BALL_SPEED.
         void place_ball(const Eigen::Vector3d& rBFf, const Eigen::Vector3d& vBf = Eigen::Vector3d::Zero());
-        /// m, the deepest two things may be placed inside each other (robots, the ball, the ground, goal posts);
-        /// deeper, the first step() or the constructor throws sim::Error naming both and their positions. A robot
-        /// teleported into a lying pose a few centimetres into the floor settles; deeper, the contact solver
-        /// throws things apart.
+        /// m, the deepest two things may be placed inside each other (robots, the ball, goal posts), and the deepest
+        /// anything may be placed into the floor; deeper, the first step() or the constructor throws sim::Error
+        /// naming both and their positions. A robot dropped into a lying pose a few centimetres into the floor
+        /// settles (the get-up scenarios do it, up to 7 cm deep); deeper, the contact solver throws it out.
         static constexpr double MAX_PLACEMENT_OVERLAP = 0.05;
+        static constexpr double MAX_FLOOR_PENETRATION = 0.1;
         /// m, the highest a torso or the ball may be placed (and the deepest a torso); x and y must be on the
         /// ground (the field and its border strip, FieldModel::ground_half_extents).
         static constexpr double MAX_HEIGHT = 20.0;
