@@ -45,9 +45,9 @@ namespace kestrel::module::platform {
                               p.force_f.norm(),
                               "N for",
                               p.duration,
-                              "s (",
+                              "s, impulse",
                               p.force_f.norm() * p.duration,
-                              "N s) at",
+                              "N s, at",
                               std::chrono::duration<double>(raw.timestamp.time_since_epoch()).count(),
                               "s");
                 }

@@ -31,7 +31,7 @@ namespace kestrel::scenario {
             s.emit(std::move(absurd));
             s.run_for(0.5);
             EXPECT_TRUE(s.player->said("0.500 Pusher: push refused:")) << s.player->text();
-            EXPECT_TRUE(s.player->said("0.800 Pusher: push 10 N for 0.05 s ( 0.5 N s)")) << s.player->text();
+            EXPECT_TRUE(s.player->said("0.800 Pusher: push 10 N for 0.05 s, impulse 0.5 N s")) << s.player->text();
         }
 
         TEST(Pusher, StandingRobotStaysUpBelowTheThresholdAndGetsUpAboveIt) {
