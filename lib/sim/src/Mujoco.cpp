@@ -47,6 +47,7 @@ namespace kestrel::sim {
     }  // namespace
 
     void set_mujoco_message_sink(MujocoMessageSink message_sink) {
+        detail::install_mujoco_handlers();
         const std::lock_guard lock(sink_mutex);
         sink() = std::move(message_sink);
     }

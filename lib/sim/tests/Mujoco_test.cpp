@@ -34,8 +34,7 @@ namespace kestrel::sim {
 
         TEST(Mujoco, WarningsGoToTheSink) {
             std::vector<std::string> got;
-            set_mujoco_message_sink([&](const char* m) { got.emplace_back(m); });
-            detail::install_mujoco_handlers();
+            set_mujoco_message_sink([&](const char* m) { got.emplace_back(m); });  // installs the handlers
             mju_warning("careful");
             set_mujoco_message_sink({});
             ASSERT_EQ(got.size(), 1U);

@@ -15,6 +15,7 @@
 
 #include "TestRobot.hpp"
 #include "kestrel/sim/Error.hpp"
+#include "kestrel/sim/Mjcf.hpp"
 
 namespace kestrel::sim {
     namespace {
@@ -664,6 +665,33 @@ namespace kestrel::sim {
             auto fallen = stand;
             fallen[12]  = 2.7 + 0.1;  // R_KNEE, range [0, 2.7]
             EXPECT_NO_THROW(world.place_robot(0, Eigen::Vector3d(0.0, 2.0, 0.0), fallen));
+        }
+
+        TEST(World, TheLargestRobotAllowedStepsWithinMuJoCosStack) {
+            KESTREL_NUGUS_OR_SKIP(urdf);
+            // the NUgus filled up to MAX_ROBOT_LINKS with small hinged links on its torso: MuJoCo sizes its stack
+            // from the model, so it steps without "Stack overflow"
+            auto description  = perfect_robot(urdf);
+            description.robot = changed_robot(description.robot, [](auto& links) {
+                const int n = MAX_ROBOT_LINKS - static_cast<int>(links.size());
+                for (int i = 0; i < n; ++i) {
+                    kinematics::Link l;
+                    l.name         = "extra" + std::to_string(i);
+                    l.joint_name   = "extra_joint" + std::to_string(i);
+                    l.parent       = 0;
+                    l.joint_type   = kinematics::JointType::REVOLUTE;
+                    l.limits.lower = -0.1;
+                    l.limits.upper = 0.1;
+                    l.rJPp         = Eigen::Vector3d(0.0, 0.0, 0.001 * i);
+                    l.mass         = 0.001;
+                    l.inertia      = 1e-7 * Eigen::Matrix3d::Identity();
+                    links.push_back(l);
+                }
+            });
+            World world(description);
+            EXPECT_EQ(world.model()->nbody, 1 + 1 + MAX_ROBOT_LINKS);  // world, ball, the robot
+            EXPECT_NO_THROW(world.step(20));
+            EXPECT_LT(world.data()->maxuse_stack, world.model()->nstack);
         }
 
         TEST(World, BadInputGivesAClearError) {

@@ -18,7 +18,8 @@ namespace kestrel::sim {
     using MujocoMessageSink = std::function<void(const char* message)>;
     /// Routes MuJoCo's warnings to `sink` (for example a PowerPlant's log); an empty sink (the default) prints them
     /// to stderr as "sim: MuJoCo warning: ...". MuJoCo's errors always become sim::Error. Process-wide; the sink is
-    /// called under a lock, from the thread that stepped or built the world.
+    /// called under a lock, from the thread that stepped or built the world. Installs Kestrel's MuJoCo handlers
+    /// (World does too), so code that calls MuJoCo directly can have them without a World.
     void set_mujoco_message_sink(MujocoMessageSink sink);
 
 }  // namespace kestrel::sim
