@@ -199,11 +199,13 @@ namespace kestrel::sim {
             int lines = 0, white = 0, fields = 0, green = 0;
             for (int j = 2; j < h - 2; ++j) {
                 for (int i = 2; i < w - 2; ++i) {
-                    const auto l = frame.labels[static_cast<std::size_t>(j * w + i)];
+                    const auto l = frame.labels[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
+                                                static_cast<std::size_t>(i)];
                     bool uniform = true;
                     for (int dj = -2; dj <= 2 && uniform; ++dj) {
                         for (int di = -2; di <= 2 && uniform; ++di) {
-                            uniform = frame.labels[static_cast<std::size_t>((j + dj) * w + i + di)] == l;
+                            uniform = frame.labels[static_cast<std::size_t>(j + dj) * static_cast<std::size_t>(w) +
+                                                   static_cast<std::size_t>(i + di)] == l;
                         }
                     }
                     if (!uniform) {

@@ -45,4 +45,4 @@ namespace kestrel::sim {
     if (!var##_found) {                                                       \
         GTEST_SKIP() << "no NUgus robot folder (kestrel::robot::find_robot)"; \
     }                                                                         \
-    const std::filesystem::path var = *var##_found
+    const std::filesystem::path& var = *var##_found  // NOLINT(bugprone-macro-parentheses): var is the declared name
