@@ -14,6 +14,7 @@
 #include "kestrel/kinematics/ServoMap.hpp"
 #include "kestrel/message/input.hpp"
 #include "kestrel/message/platform.hpp"
+#include "kestrel/sim/Error.hpp"
 
 namespace kestrel::module::platform {
 
@@ -62,6 +63,7 @@ namespace kestrel::module::platform {
         sim::World& world;
         int robot;
         sim::Renderer* renderer;
+        bool camera_failed = false;  ///< the renderer could not render (no OpenGL): no more images, physics goes on
         std::mutex mutex;  // the world is shared by the reactions (a threaded plant may run them concurrently)
         SimulatorConfig config;
         // the camera's pose from the robot's own encoder readings, as a camera module on the robot computes it
@@ -174,14 +176,25 @@ namespace kestrel::module::platform {
                     {
                         const std::lock_guard lock(state->mutex);
                         State& s = *state;
+                        if (s.camera_failed) {
+                            return;
+                        }
                         const sim::Channels channels{true, s.config.labels, s.config.depth};
-                        sim::CameraFrame f = s.renderer->render_camera(s.robot, channels);
-                        image->timestamp   = Lockstep::to_clock(f.time);
-                        image->camera      = "head";
-                        image->width       = f.width;
-                        image->height      = f.height;
-                        image->rgb         = std::move(f.rgb);
-                        image->lens        = s.world.description().robot.lens;
+                        sim::CameraFrame f;
+                        try {
+                            f = s.renderer->render_camera(s.robot, channels);
+                        } catch (const sim::Error& e) {
+                            // a machine without a working OpenGL still runs physics: the camera goes dark, once
+                            s.camera_failed = true;
+                            log<ERROR>("the head camera cannot render, no images from now on:", e.what());
+                            return;
+                        }
+                        image->timestamp = Lockstep::to_clock(f.time);
+                        image->camera    = "head";
+                        image->width     = f.width;
+                        image->height    = f.height;
+                        image->rgb       = std::move(f.rgb);
+                        image->lens      = s.world.description().robot.lens;
                         if (s.encoders.size() == s.map.size()) {
                             s.map.to_model(Eigen::Map<const Eigen::VectorXd>(
                                                s.encoders.data(), static_cast<Eigen::Index>(s.encoders.size())),

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include "Lockstep.hpp"
 #include "kestrel/config/Config.hpp"
 #include "kestrel/framework/Configuration.hpp"
+#include "kestrel/framework/LogLevel.hpp"
 #include "kestrel/message/input.hpp"
 #include "kestrel/message/platform.hpp"
 #include "kestrel/nugus/SimRobot.hpp"
@@ -156,6 +158,44 @@ namespace kestrel::module::platform {
                 ASSERT_TRUE(image.Hcw.has_value()) << "at " << image.timestamp.time_since_epoch().count();
                 EXPECT_TRUE(image.Hcw->isApprox(image.Htc.inverse() * FixedOdometry::HTW, 1e-12));
             }
+        }
+
+        // a renderer that cannot render (here: one made for a world without this robot, as a missing OpenGL driver
+        // would fail it) darkens the camera once, with an error, and the physics and sensors carry on
+        TEST(Simulator, ACameraThatCannotRenderLeavesThePhysicsRunning) {
+            sim::WorldDescription two;
+            two.robot = nugus::sim_robot();
+            two.robots.push_back({"red1_", sim::Team::RED, Eigen::Vector3d(-1.0, 0.0, 0.0), nugus::stand_pose()});
+            two.robots.push_back({"red2_", sim::Team::RED, Eigen::Vector3d(-1.0, 1.0, 0.0), nugus::stand_pose()});
+            sim::WorldDescription one = two;
+            one.robots.pop_back();
+            sim::World world(two);
+            sim::World other(one);
+            sim::Renderer cannot_render_robot_1(other);
+            PowerPlant plant(PowerPlant::stepped());
+            plant.extension<ConfigurationService>().set_search_path({CONFIG});
+            std::vector<std::string> errors;
+            auto& controller = plant.install<Controller>(false);
+            plant.install<Simulator>(world, 1, &cannot_render_robot_1);
+            class Errors : public Reactor {
+            public:
+                Errors(Environment env, std::vector<std::string>& out) : Reactor(std::move(env)) {
+                    on<Trigger<LogMessage>>().then([&out](const LogMessage& m) {
+                        if (m.level >= ERROR) {
+                            out.push_back(m.text);
+                        }
+                    });
+                }
+            };
+            plant.install<Errors>(errors);
+            plant.start();
+            Lockstep lockstep(world);
+            lockstep.add(plant);
+            lockstep.run_for(0.5);
+            EXPECT_GE(controller.sensors.size(), 49U);
+            EXPECT_TRUE(controller.images.empty());
+            ASSERT_EQ(errors.size(), 1U) << ::testing::PrintToString(errors);
+            EXPECT_NE(errors[0].find("the head camera cannot render"), std::string::npos) << errors[0];
         }
 
         TEST(Simulator, ServoTargetsMoveTheRobot) {
