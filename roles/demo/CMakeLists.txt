@@ -6,6 +6,7 @@ kestrel_add_role(demo SOURCES main.cpp
     DEPS kestrel::framework kestrel::framework_config kestrel::director kestrel::module_platform_Simulator
          kestrel::module_input_SensorFilter kestrel::module_actuation_Servos kestrel::module_actuation_HeadIK kestrel::module_skill_Walk
          kestrel::module_skill_Kick kestrel::module_skill_Look kestrel::module_strategy_WalkToBallAndKick
+         kestrel::module_input_ServoHealth kestrel::module_actuation_Script kestrel::module_strategy_SafetyMonitor
          kestrel::walk_ik kestrel::walk_config kestrel::kinematics kestrel::nugus kestrel::nugus_sim kestrel::sim_render
          kestrel::config kestrel::math kestrel::cli kestrel::process)
 

@@ -19,7 +19,10 @@
 #include "Kick.hpp"
 #include "Lockstep.hpp"
 #include "Look.hpp"
+#include "SafetyMonitor.hpp"
+#include "Script.hpp"
 #include "SensorFilter.hpp"
+#include "ServoHealth.hpp"
 #include "Servos.hpp"
 #include "Simulator.hpp"
 #include "Walk.hpp"
@@ -112,8 +115,10 @@ namespace kestrel::demo {
     std::vector<std::filesystem::path> config_search_path() {
         return {SOURCE / "module/platform/Simulator/config",
                 SOURCE / "module/input/SensorFilter/config",
+                SOURCE / "module/input/ServoHealth/config",
                 SOURCE / "module/skill/Walk/config",
-                SOURCE / "module/strategy/WalkToBallAndKick/config"};
+                SOURCE / "module/strategy/WalkToBallAndKick/config",
+                SOURCE / "module/strategy/SafetyMonitor/config"};
     }
 
     struct Options {
@@ -169,13 +174,16 @@ namespace kestrel::demo {
         plant.install<director::Director>();
         plant.install<module::platform::Simulator>(world, 0, nullptr);
         plant.install<module::input::SensorFilter>();
+        plant.install<module::input::ServoHealth>();
         plant.install<GroundTruthStandIn>();
         plant.install<module::actuation::Servos>();  // with the single servos
+        plant.install<module::actuation::Script>();
         plant.install<module::skill::Walk>();
         plant.install<module::skill::Kick>();
         plant.install<module::actuation::HeadIK>();
         plant.install<module::skill::Look>();
         plant.install<module::strategy::WalkToBallAndKick>();
+        plant.install<module::strategy::SafetyMonitor>();  // a failing leg servo stops the play
         plant.install<Demo>(goal, outcome, report);
         plant.install<DemoJudge>(goal, outcome);
         plant.start();
