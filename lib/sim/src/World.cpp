@@ -839,8 +839,8 @@ namespace kestrel::sim {
     void World::check_placements() {
         // anything placed inside anything else (robots in each other, a ball or a robot in the ground or a goal
         // post) would be thrown apart by the contact solver on the first step
+        // the overlaps first: deep ones also fill the contact buffer, and a full buffer names nobody
         sync();
-        check_warnings(data_->time, true);
         for (int i = 0; i < data_->ncon; ++i) {
             const mjContact& c = data_->contact[i];
             const bool floor   = c.geom1 == floor_geom_ || c.geom2 == floor_geom_;
@@ -853,6 +853,7 @@ namespace kestrel::sim {
                 throw Error(os.str());
             }
         }
+        check_warnings(data_->time, true);
         placements_checked_ = true;
     }
 

@@ -593,6 +593,10 @@ namespace kestrel::sim {
             auto two = perfect_robot(urdf);
             two.robots.push_back({"blue1_", Team::BLUE, Eigen::Vector3d(-0.95, 0.5, 0.0), nugus_stand_pose()});
             expect_error(two, {"robot 0 ('red1_')", "robot 1 ('blue1_')", "overlap by", "-0.95"});
+            // exactly the same place: so many contacts that MuJoCo's buffer is full, and still both are named
+            auto same = perfect_robot(urdf);
+            same.robots.push_back({"blue1_", Team::BLUE, same.robots[0].pose, nugus_stand_pose()});
+            expect_error(same, {"robot 0 ('red1_')", "robot 1 ('blue1_')", "overlap by"});
             // the ball inside a robot
             auto ball          = perfect_robot(urdf);
             ball.ball_position = Eigen::Vector3d(-1.0, 0.5, 0.4);
