@@ -42,6 +42,7 @@
 #include "kestrel/nugus/ServoTable.hpp"
 #include "kestrel/nugus/SimRobot.hpp"
 #include "kestrel/process/VideoEncoder.hpp"
+#include "kestrel/sim/Error.hpp"
 #include "kestrel/sim/Renderer.hpp"
 #include "kestrel/walk/LegSolver.hpp"
 #include "kestrel/walk/WalkConfig_config.hpp"
@@ -169,6 +170,11 @@ namespace kestrel::demo {
         configuration.set_layers(ConfigurationLayers{{}, "sim", "", "demo"});
         configuration.set_search_path(config_search_path());
         plant.install<ConsoleLogHandler>();
+        // MuJoCo's warnings from here on are lines of the robot's log (before: stderr; never a MUJOCO_LOG.TXT)
+        sim::set_mujoco_message_sink([&plant](const char* message) { plant.emit_log(WARN, INFO, "MuJoCo", message); });
+        struct SinkReset {
+            ~SinkReset() { sim::set_mujoco_message_sink({}); }
+        } sink_reset;
         Outcome outcome;
         PlayReport report;
         plant.install<director::Director>();
