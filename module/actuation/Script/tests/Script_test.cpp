@@ -76,14 +76,15 @@ namespace kestrel::module::actuation {
         std::filesystem::path script_dir() {
             const auto dir = std::filesystem::temp_directory_path() / "kestrel_actuation_script_test";
             std::filesystem::create_directories(dir);
-            std::ofstream(dir / "Nod.yaml") << "frames:\n"
-                                               "  - duration: 0.2\n"
-                                               "    targets:\n"
-                                               "      - { servo: HEAD_PITCH, position: 0.5, gain: 0.8 }\n"
-                                               "      - { servo: R_KNEE, position: 1.0, gain: 1.0 }\n"
-                                               "  - duration: 0.3\n"
-                                               "    targets:\n"
-                                               "      - { servo: HEAD_PITCH, position: -0.2, gain: 1.0, torque: 0.0 }\n";
+            std::ofstream(dir / "Nod.yaml")
+                << "frames:\n"
+                   "  - duration: 0.2\n"
+                   "    targets:\n"
+                   "      - { servo: HEAD_PITCH, position: 0.5, gain: 0.8 }\n"
+                   "      - { servo: R_KNEE, position: 1.0, gain: 1.0 }\n"
+                   "  - duration: 0.3\n"
+                   "    targets:\n"
+                   "      - { servo: HEAD_PITCH, position: -0.2, gain: 1.0, torque: 0.0 }\n";
             return dir;
         }
 
