@@ -20,7 +20,9 @@
 #include <gtest/gtest.h>
 
 #include "DrawTool.hpp"
+#include "SafetyMonitor.hpp"
 #include "SensorFilter.hpp"
+#include "ServoHealth.hpp"
 #include "Simulator.hpp"
 #include "Walk.hpp"
 #include "WalkToBallAndKick.hpp"
@@ -356,6 +358,10 @@ namespace kestrel::hostile::test {
                 "WalkToBallAndKick.yaml", SOURCE / "module/strategy/WalkToBallAndKick/config/WalkToBallAndKick.yaml");
             add<module::platform::SimulatorConfig>("Simulator.yaml",
                                                    SOURCE / "module/platform/Simulator/config/Simulator.yaml");
+            add<module::input::ServoHealthConfig>("ServoHealth.yaml",
+                                                  SOURCE / "module/input/ServoHealth/config/ServoHealth.yaml");
+            add<module::strategy::SafetyMonitorConfig>(
+                "SafetyMonitor.yaml", SOURCE / "module/strategy/SafetyMonitor/config/SafetyMonitor.yaml");
             add_file("World.yaml", SOURCE / "roles/sim/config/World.yaml", [](const fs::path& f) {
                 return [f] { (void)sim::load_world(f); };
             });
