@@ -28,6 +28,9 @@ namespace kestrel::scenario {
                                             {"from the front", -Eigen::Vector3d::UnitX()},
                                             {"from the left", -Eigen::Vector3d::UnitY()}};
             std::vector<std::string> table;
+            double stood_after_sum = 0.0;
+            int attempts_sum       = 0;
+            int falls              = 0;
             for (const bool walking : {false, true}) {
                 const Eigen::Vector3d velocity = walking ? Eigen::Vector3d(0.15, 0.0, 0.0) : Eigen::Vector3d::Zero();
                 for (const Direction& d : directions) {
@@ -67,16 +70,24 @@ namespace kestrel::scenario {
                         } else {
                             EXPECT_TRUE(fall.standing_at_end) << fall.events;
                         }
-                        char line[160];
+                        if (fall.stood_again) {
+                            stood_after_sum += fall.stood_after;
+                            attempts_sum += fall.get_up_attempts;
+                            ++falls;
+                        }
+                        char line[200];
                         std::snprintf(line,
                                       sizeof(line),
-                                      "%-8s %-14s seed %llu: stays up at %.2f N s, falls at %.2f N s (got up: %s)",
+                                      "%-8s %-14s seed %llu: stays up at %.2f N s, falls at %.2f N s (got up: %s, "
+                                      "%.1f s after the push, %d attempt(s))",
                                       walking ? "walking" : "standing",
                                       d.name,
                                       static_cast<unsigned long long>(seed),
                                       up,
                                       down,
-                                      fall.stood_again ? "yes" : "no");
+                                      fall.stood_again ? "yes" : "no",
+                                      fall.stood_after,
+                                      fall.get_up_attempts);
                         table.emplace_back(line);
                     }
                 }
@@ -84,6 +95,14 @@ namespace kestrel::scenario {
             std::printf("push thresholds (0.1 s pushes at the torso, seeds 7-9):\n");
             for (const auto& line : table) {
                 std::printf("  %s\n", line.c_str());
+            }
+            if (falls > 0) {
+                std::printf(
+                    "the falls just above the thresholds: %d, standing again %.2f s after the push on average, "
+                    "%.2f get-up attempts on average\n",
+                    falls,
+                    stood_after_sum / falls,
+                    static_cast<double>(attempts_sum) / falls);
             }
         }
 

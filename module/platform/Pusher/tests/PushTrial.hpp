@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 
 #include <Eigen/Core>
@@ -27,6 +28,8 @@ namespace kestrel::scenario {
         bool detected_fall   = false;    ///< the sensor filter announced FALLEN
         bool truth_fell      = false;    ///< the judge: the torso tilted over 60 degrees
         bool stood_again     = false;    ///< GetUp reported standing, measured
+        double stood_after   = -1.0;     ///< s from the push until it stood again (measured; -1: never)
+        int get_up_attempts  = 0;        ///< get-up scripts GetUp played until it stood
         double walked_after  = 0.0;      ///< m (truth) from 1 s after standing again to the end
         bool standing_at_end = false;    ///< the measured stability at the end is STANDING (standing trials)
         bool leg_fault       = false;    ///< the safety monitor stopped the play for a leg servo (never, here)
@@ -43,10 +46,11 @@ namespace kestrel::scenario {
                                   double impulse) {
         Scenario s(seed, velocity);
         s.run_for(PUSH_AT);
-        auto push      = std::make_unique<module::platform::Push>();
-        push->force_f  = u * (impulse / PUSH_DURATION);
-        push->duration = PUSH_DURATION;
-        push->at       = s.now();
+        auto push          = std::make_unique<module::platform::Push>();
+        push->force_f      = u * (impulse / PUSH_DURATION);
+        push->duration     = PUSH_DURATION;
+        push->at           = s.now();
+        const auto push_at = push->at;
         s.emit(std::move(push));
         // long enough to fall; after a fall until it has stood again for a while (or the longest wait)
         s.run_for(MIN_AFTER_PUSH);
@@ -64,6 +68,13 @@ namespace kestrel::scenario {
         out.stood_again       = s.player->said("GetUp: standing, measured");
         if (s.player->stood_after_fall) {
             out.walked_after = s.judge->moved_since(*s.player->stood_after_fall + std::chrono::seconds(1));
+            out.stood_after  = std::chrono::duration<double>(*s.player->stood_after_fall - push_at).count();
+        }
+        // "GetUp: standing, measured, after N get-up attempt(s)"
+        const std::string said = s.player->text();
+        const std::string mark = "standing, measured, after ";
+        if (const auto at = said.find(mark); at != std::string::npos) {
+            out.get_up_attempts = std::atoi(said.c_str() + at + mark.size());
         }
         out.standing_at_end = s.player->measured == Stability::STANDING;
         out.leg_fault       = s.player->said("stopping the play");

@@ -15,7 +15,8 @@ namespace kestrel::module::skill {
     /// (thrown, in free fall) the attitude estimate Rwt (torso in world) decides instead.
     [[nodiscard]] filter::Lying lying_from(const Eigen::Vector3d& specific_force_t, const Eigen::Matrix3d& Rwt);
 
-    /// GetUp: a Director skill that classifies how the robot lies and plays the matching script: front ->
+    /// GetUp: a Director skill that waits for a fall to come to rest (how the robot lies unchanged for 0.3 s since
+    /// the task came, at most 1.5 s), then classifies how the robot lies and plays the matching script: front ->
     /// StandUpFront, back -> StandUpBack, a side -> RollSideToBack and then classify again (at most 3 rolls), upright
     /// -> Stand, upside down -> Relax (someone holds it). The direction of gravity comes from the low-passed
     /// accelerometer (lying_from), not from the attitude estimate in Sensors::Htw, which is unreliable lying on the
