@@ -41,6 +41,8 @@ namespace kestrel::scenario {
             EXPECT_TRUE(above.truth_fell) << above.events;
             EXPECT_TRUE(above.detected_fall) << above.events;
             EXPECT_TRUE(above.stood_again) << above.events;
+            // GetUp waited for the fall to rest: its first script was the right one
+            EXPECT_EQ(above.get_up_attempts, 1) << above.events;
             EXPECT_TRUE(above.standing_at_end) << above.events;
             // the servos that pressed on the floor while it got up are no leg fault
             EXPECT_FALSE(above.leg_fault) << above.events;
@@ -53,6 +55,7 @@ namespace kestrel::scenario {
             EXPECT_TRUE(above.truth_fell) << above.events;
             EXPECT_TRUE(above.detected_fall) << above.events;
             EXPECT_TRUE(above.stood_again) << above.events;
+            EXPECT_EQ(above.get_up_attempts, 1) << above.events;
             EXPECT_GT(above.walked_after, 0.15) << above.events;
             EXPECT_FALSE(above.leg_fault) << above.events;
         }
