@@ -115,6 +115,8 @@ namespace kestrel::module::strategy {
             std::vector<std::string> warnings;
         };
 
+        /// The ball 2 m ahead on the line to the target (4.5, 0); the robot at the origin, 0.2 s later at the kicking
+        /// spot (1.785, 0.135), then 1.2 s more.
         Played play_from_two_metres(bool kick_fails) {
             Played out;
             testing::Harness h;
@@ -166,32 +168,10 @@ namespace kestrel::module::strategy {
         }
 
         TEST(WalkToBallAndKick, WalksThenKicksWhenLinedUpThenIsDone) {
-            std::vector<std::string> seen;
-            testing::Harness h;
-            const std::filesystem::path dir =
-                std::filesystem::path(KESTREL_SOURCE_DIR) / "module/strategy/WalkToBallAndKick/config";
-            auto& configuration = h.plant().extension<ConfigurationService>();
-            configuration.set_layers(ConfigurationLayers{dir, "", "", "", 200ms});
-            configuration.set_search_path({dir});
-            h.install<director::Director>();
-            h.install<WalkToBallAndKick>();
-            h.install<Skills>(seen);
-            h.install<Striker>();
-            h.start();
-
-            // the ball 2 m ahead of the robot on the line to the target: the right foot kicks
-            auto ball  = std::make_unique<message::localisation::Ball>();
-            ball->rBWw = Eigen::Vector3d(2.0, 0.0, 0.07);
-            h.plant().emit(std::move(ball));
-            h.plant().emit(std::make_unique<message::localisation::Field>());
-            robot_at(h, 0.0, 0.0);
-            h.plant().advance_by(200ms);
-
-            // walking: the spot is 1.79 m ahead and 0.14 m left (the right sole behind the ball), full speed
-            robot_at(h, 1.785, 0.135);
-            h.plant().advance_by(200ms);
-            // lined up: the kick with the ball 0.215 m ahead, 0.135 m right of the torso, above a standing walk
-            h.plant().advance_by(1s);
+            // the ball 2 m ahead of the robot on the line to the target: the right foot kicks; 0.2 s in the robot is
+            // 1.79 m ahead and 0.14 m left (the right sole behind the ball), lined up: the kick with the ball 0.215 m
+            // ahead, 0.135 m right of the torso, above a standing walk
+            const std::vector<std::string> seen = play_from_two_metres(false).seen;
 
             const std::vector<std::string> expected{
                 "walk 0.00 0.00 0.00",  // nothing known when the task arrives: stand
