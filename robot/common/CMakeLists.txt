@@ -13,7 +13,7 @@ kestrel_add_library(robot SOURCES src/RobotLoader.cpp
 # `kestrel_find_robot nugus`: prints the folder a robot is read from, or every place looked in
 kestrel_add_tool(kestrel_find_robot SOURCES tools/find_robot.cpp DEPS kestrel::robot_folder kestrel::cli)
 
-kestrel_add_test(robot_folder SOURCES tests/RobotFolder_test.cpp DEPS kestrel::robot_folder)
+kestrel_add_test(robot_folder SOURCES tests/RobotFolder_test.cpp DEPS kestrel::robot_folder kestrel::framework_testing)
 target_compile_definitions(test_robot_folder PRIVATE KESTREL_FIND_ROBOT="$<TARGET_FILE:kestrel_find_robot>")
 add_dependencies(test_robot_folder kestrel_find_robot)
 # the tool's command line and exit statuses

@@ -12,7 +12,7 @@ kestrel_add_role(demo SOURCES main.cpp
 
 # the demo run as a program: the whole demo (it kicks, status 0; about 1.5 s), bad command lines, short runs whose
 # headline and status say they did not kick, videos that fail
-kestrel_add_test(role_demo SOURCES tests/main_test.cpp DEPS kestrel::process)
+kestrel_add_test(role_demo SOURCES tests/main_test.cpp DEPS kestrel::process kestrel::framework_testing)
 target_compile_definitions(test_role_demo PRIVATE KESTREL_ROLE_DEMO="$<TARGET_FILE:role_demo>")
 add_dependencies(test_role_demo role_demo)
 set_tests_properties(role_demo PROPERTIES ENVIRONMENT "${KESTREL_SIM_LSAN}")

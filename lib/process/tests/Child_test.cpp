@@ -11,24 +11,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "kestrel/framework/TempFolder.hpp"
+
 namespace kestrel::process {
     namespace {
 
         using ::testing::HasSubstr;
 
-        /// A temporary folder for one test, removed with everything in it when done.
-        struct TempFolder {
-            std::filesystem::path path;
-            explicit TempFolder(const std::string& name)
-                : path(std::filesystem::temp_directory_path() /
-                       ("kestrel_process_" + name + "_" + std::to_string(::getpid()))) {
-                std::filesystem::remove_all(path);
-                std::filesystem::create_directories(path);
-            }
-            ~TempFolder() { std::filesystem::remove_all(path); }
-            TempFolder(const TempFolder&)            = delete;
-            TempFolder& operator=(const TempFolder&) = delete;
-        };
+        using kestrel::testing::TempFolder;
 
         std::string contents(const std::filesystem::path& file) {
             std::ifstream in(file, std::ios::binary);
@@ -49,7 +39,7 @@ namespace kestrel::process {
         }
 
         TEST(Child, AFileThatIsNotAProgramDoesNotStart) {
-            const TempFolder temp("noexec");
+            const TempFolder temp("process_noexec");
             std::ofstream(temp.path / "data.txt") << "not a program";
             EXPECT_THROW(Child(make_command({(temp.path / "data.txt").string()}, false, {}, {}, {})), Error);
         }
@@ -92,7 +82,7 @@ namespace kestrel::process {
         }
 
         TEST(Child, AProgramThatClosesItsInputEarlyEndsTheWritesCleanly) {
-            const TempFolder temp("head");
+            const TempFolder temp("process_head");
             Child child(make_command({"head", "-c", "1"}, true, temp.path / "out.txt", {}, {}));
             const std::vector<char> block(1 << 16, 'y');
             bool ok = true;
@@ -106,7 +96,7 @@ namespace kestrel::process {
         }
 
         TEST(Child, DeliversEveryByteToCat) {
-            const TempFolder temp("cat");
+            const TempFolder temp("process_cat");
             Child child(make_command({"cat"}, true, temp.path / "out.bin", {}, {}));
             std::string sent;
             for (int i = 0; i < 300000; ++i) {
@@ -119,7 +109,7 @@ namespace kestrel::process {
 
         TEST(Child, ArgumentsReachTheProgramUnchangedWithNoShell) {
             // a shell would run the touch hidden in a name; the argument vector hands each over as one file name
-            const TempFolder temp("inject");
+            const TempFolder temp("process_inject");
             const std::vector<std::string> names = {
                 "x.mp4'; touch INJECTED; echo '",
                 "a\"b`touch INJECTED`$(touch INJECTED).mp4",
@@ -142,7 +132,7 @@ namespace kestrel::process {
 
         TEST(Child, StartsWithDefaultSigpipeEvenWhenThisProcessIgnoresIt) {
             // an ignored SIGPIPE would be inherited through exec; the child gets the default back
-            const TempFolder temp("sigdef");
+            const TempFolder temp("process_sigdef");
             const auto before = std::signal(SIGPIPE, SIG_IGN);
             const Status s =
                 run(make_command({"grep", "SigIgn", "/proc/self/status"}, false, temp.path / "o.txt", {}, {}));
@@ -155,7 +145,7 @@ namespace kestrel::process {
         }
 
         TEST(Child, RunsWithTheGivenEnvironmentAndOutputFiles) {
-            const TempFolder temp("env");
+            const TempFolder temp("process_env");
             const Status s = run(make_command({"/usr/bin/env"},
                                               false,
                                               temp.path / "o.txt",

@@ -8,23 +8,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "kestrel/framework/TempFolder.hpp"
+
 namespace kestrel::process {
     namespace {
 
         using ::testing::HasSubstr;
 
-        struct TempFolder {
-            std::filesystem::path path;
-            explicit TempFolder(const std::string& name)
-                : path(std::filesystem::temp_directory_path() /
-                       ("kestrel_video_" + name + "_" + std::to_string(::getpid()))) {
-                std::filesystem::remove_all(path);
-                std::filesystem::create_directories(path);
-            }
-            ~TempFolder() { std::filesystem::remove_all(path); }
-            TempFolder(const TempFolder&)            = delete;
-            TempFolder& operator=(const TempFolder&) = delete;
-        };
+        using kestrel::testing::TempFolder;
 
         bool have_ffmpeg() {
             return run(make_command({"ffmpeg", "-version"}, false, "/dev/null", "/dev/null", {})).success();
@@ -35,7 +26,7 @@ namespace kestrel::process {
         }
 
         TEST(VideoEncoder, AMissingEncoderIsAnErrorNotACrash) {
-            const TempFolder temp("missing");
+            const TempFolder temp("video_missing");
             VideoEncoder video(temp.path / "out.mp4", 16, 16, 25.0, "kestrel-no-such-ffmpeg");
             EXPECT_FALSE(video.ok());
             EXPECT_THAT(video.error(), HasSubstr("out.mp4: video not written: kestrel-no-such-ffmpeg: cannot start"));
@@ -44,7 +35,7 @@ namespace kestrel::process {
         }
 
         TEST(VideoEncoder, AnEncoderThatExitsAtOnceIsReportedWithItsStatus) {
-            const TempFolder temp("false");
+            const TempFolder temp("video_false");
             VideoEncoder video(temp.path / "out.mp4", 16, 16, 25.0, "false");
             // frames may or may not be taken before it has ended; either way the run goes on and the status shows
             for (int i = 0; i < 2000 && video.write(frame(i)); ++i) {
@@ -58,7 +49,7 @@ namespace kestrel::process {
             if (!have_ffmpeg()) {
                 GTEST_SKIP() << "ffmpeg is not installed (./b setup installs it)";
             }
-            const TempFolder temp("ok");
+            const TempFolder temp("video_ok");
             VideoEncoder video(temp.path / "out.mp4", 16, 16, 25.0);
             for (int i = 0; i < 10; ++i) {
                 ASSERT_TRUE(video.write(frame(i))) << video.error();
@@ -72,7 +63,7 @@ namespace kestrel::process {
             if (!have_ffmpeg()) {
                 GTEST_SKIP() << "ffmpeg is not installed (./b setup installs it)";
             }
-            const TempFolder temp("hostile");
+            const TempFolder temp("video_hostile");
             // relative to the test's working folder: a shell, if one ran, would touch INJECTED there
             const std::filesystem::path injected = "INJECTED";
             ASSERT_FALSE(std::filesystem::exists(injected));
@@ -90,7 +81,7 @@ namespace kestrel::process {
             if (!have_ffmpeg()) {
                 GTEST_SKIP() << "ffmpeg is not installed (./b setup installs it)";
             }
-            const TempFolder temp("nofolder");
+            const TempFolder temp("video_nofolder");
             VideoEncoder video(temp.path / "missing" / "out.mp4", 16, 16, 25.0);
             // ffmpeg opens its output after the first frame arrives and then gives up; this process must survive
             for (int i = 0; i < 2000 && video.write(frame(i)); ++i) {
@@ -100,7 +91,7 @@ namespace kestrel::process {
         }
 
         TEST(VideoEncoder, AFrameOfTheWrongSizeIsRefused) {
-            const TempFolder temp("size");
+            const TempFolder temp("video_size");
             VideoEncoder video(temp.path / "out.mp4", 16, 16, 25.0, "cat");
             EXPECT_FALSE(video.write(std::vector<std::uint8_t>(10)));
             EXPECT_THAT(video.error(), HasSubstr("has 10 bytes, expected 768"));

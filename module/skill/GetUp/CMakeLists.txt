@@ -16,6 +16,6 @@ kestrel_add_tool(getup_trial SOURCES tools/GetUpTrial.cpp DEPS ${GETUP_TEST_DEPS
 target_include_directories(getup_trial PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 target_compile_definitions(getup_trial PRIVATE KESTREL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # the tool run as a program: bad command lines (status 64) and bad scripts (status 1, the file named)
-kestrel_add_test(skill_GetUpTrial SOURCES tests/GetUpTrial_test.cpp DEPS kestrel::process)
+kestrel_add_test(skill_GetUpTrial SOURCES tests/GetUpTrial_test.cpp DEPS kestrel::process kestrel::framework_testing)
 target_compile_definitions(test_skill_GetUpTrial PRIVATE KESTREL_GETUP_TRIAL="$<TARGET_FILE:getup_trial>")
 add_dependencies(test_skill_GetUpTrial getup_trial)

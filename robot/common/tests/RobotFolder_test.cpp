@@ -10,24 +10,14 @@
 
 #include <gtest/gtest.h>
 
+#include "kestrel/framework/TempFolder.hpp"
+
 namespace kestrel::robot {
     namespace {
 
         const std::filesystem::path SOURCE_ROBOTS = std::filesystem::path(KESTREL_SOURCE_DIR) / "robot";
 
-        /// A temporary folder for one test, removed with everything in it when done.
-        struct TempFolder {
-            std::filesystem::path path;
-            explicit TempFolder(const std::string& name)
-                : path(std::filesystem::temp_directory_path() /
-                       ("kestrel_robot_folder_" + name + "_" + std::to_string(::getpid()))) {
-                std::filesystem::remove_all(path);
-                std::filesystem::create_directories(path);
-            }
-            ~TempFolder() { std::filesystem::remove_all(path); }
-            TempFolder(const TempFolder&)            = delete;
-            TempFolder& operator=(const TempFolder&) = delete;
-        };
+        using kestrel::testing::TempFolder;
 
         /// Sets $KESTREL_ROBOT_DIR (or unsets it for an empty value) for one test and puts it back afterwards.
         struct RobotDirVariable {
@@ -77,7 +67,7 @@ namespace kestrel::robot {
         }
 
         TEST(RobotFolder, TheEnvironmentVariableComesFirst) {
-            const TempFolder temp("env");
+            const TempFolder temp("robot_folder_env");
             const auto copy = copy_nugus(temp.path);
             {
                 const RobotDirVariable variable(temp.path.string());
@@ -89,7 +79,7 @@ namespace kestrel::robot {
         }
 
         TEST(RobotFolder, AVariableWithoutTheRobotFallsThrough) {
-            const TempFolder temp("empty");
+            const TempFolder temp("robot_folder_empty");
             const RobotDirVariable variable(temp.path.string());
             EXPECT_TRUE(std::filesystem::is_regular_file(find_robot("nugus") / "robot.yaml"));
         }
@@ -105,7 +95,7 @@ namespace kestrel::robot {
         }
 
         TEST(RobotFolder, NotFoundListsEveryPlaceTried) {
-            const TempFolder temp("none");
+            const TempFolder temp("robot_folder_none");
             const RobotDirVariable variable(temp.path.string());
             try {
                 find_robot("walker");
@@ -137,7 +127,7 @@ namespace kestrel::robot {
 
             // the same executable in an installed layout <prefix>/bin next to <prefix>/share/kestrel/robot finds
             // the installed copy, not the build's
-            const TempFolder prefix("prefix");
+            const TempFolder prefix("robot_folder_prefix");
             std::filesystem::create_directories(prefix.path / "bin");
             std::filesystem::copy_file(tool, prefix.path / "bin/kestrel_find_robot");
             const auto installed = copy_nugus(prefix.path / "share/kestrel/robot");
@@ -146,7 +136,7 @@ namespace kestrel::robot {
                       installed.string());
 
             // and the variable still wins over both
-            const TempFolder other("other");
+            const TempFolder other("robot_folder_other");
             const auto chosen = copy_nugus(other.path);
             EXPECT_EQ(first_line_of("cd / && KESTREL_ROBOT_DIR='" + other.path.string() + "' '" +
                                     (prefix.path / "bin/kestrel_find_robot").string() + "' nugus"),

@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "kestrel/framework/TempFolder.hpp"
 #include "kestrel/process/Child.hpp"
 
 namespace {
@@ -14,18 +15,7 @@ namespace {
     using ::testing::Not;
     namespace process = kestrel::process;
 
-    struct TempFolder {
-        std::filesystem::path path;
-        explicit TempFolder(const std::string& name)
-            : path(std::filesystem::temp_directory_path() /
-                   ("kestrel_demo_" + name + "_" + std::to_string(::getpid()))) {
-            std::filesystem::remove_all(path);
-            std::filesystem::create_directories(path);
-        }
-        ~TempFolder() { std::filesystem::remove_all(path); }
-        TempFolder(const TempFolder&)            = delete;
-        TempFolder& operator=(const TempFolder&) = delete;
-    };
+    using kestrel::testing::TempFolder;
 
     process::Captured demo(std::vector<std::string> args, std::optional<std::vector<std::string>> env = {}) {
         args.insert(args.begin(), KESTREL_ROLE_DEMO);
@@ -46,7 +36,7 @@ namespace {
     }
 
     TEST(DemoRole, RefusesEveryBadCommandLineWithStatus64) {
-        const TempFolder temp("args");
+        const TempFolder temp("demo_args");
         const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
             {{"--video"}, "demo: --video: needs a value (a file in an existing folder)"},
             {{"--video", (temp.path / "no/such/folder/x.mp4").string()}, "the folder '"},
@@ -78,7 +68,7 @@ namespace {
     }
 
     TEST(DemoRole, AVideoWithAHostileNameIsWrittenAndRunsNoShell) {
-        const TempFolder temp("video");
+        const TempFolder temp("demo_video");
         const std::filesystem::path video = temp.path / "x'; touch INJECTED; echo '.mp4";
         const auto r                      = demo({"--time-limit", "0.5", "--video", video.string()});
         EXPECT_EQ(r.status.code, 1) << r.err;  // it did not kick in 0.5 s; the video is fine
@@ -90,7 +80,7 @@ namespace {
     }
 
     TEST(DemoRole, WithoutFfmpegTheResultsComeFirstThenTheError) {
-        const TempFolder temp("noffmpeg");
+        const TempFolder temp("demo_noffmpeg");
         const auto r = demo({"--time-limit", "0.5", "--video", (temp.path / "out.mp4").string()},
                             std::vector<std::string>{"PATH=" + (temp.path / "nothing").string()});
         EXPECT_EQ(r.status.signal, 0) << "killed by a signal";

@@ -9,6 +9,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "kestrel/framework/TempFolder.hpp"
 #include "kestrel/process/Child.hpp"
 
 namespace {
@@ -19,18 +20,7 @@ namespace {
 
     const std::filesystem::path SOURCE = KESTREL_SOURCE_DIR;
 
-    struct TempFolder {
-        std::filesystem::path path;
-        explicit TempFolder(const std::string& name)
-            : path(std::filesystem::temp_directory_path() /
-                   ("kestrel_sim_" + name + "_" + std::to_string(::getpid()))) {
-            std::filesystem::remove_all(path);
-            std::filesystem::create_directories(path);
-        }
-        ~TempFolder() { std::filesystem::remove_all(path); }
-        TempFolder(const TempFolder&)            = delete;
-        TempFolder& operator=(const TempFolder&) = delete;
-    };
+    using kestrel::testing::TempFolder;
 
     process::Captured sim(std::vector<std::string> args, std::optional<std::vector<std::string>> env = {}) {
         args.insert(args.begin(), KESTREL_ROLE_SIM);
@@ -67,7 +57,7 @@ namespace {
     }
 
     TEST(SimRole, RefusesEveryBadCommandLineWithStatus64AndTheOption) {
-        const TempFolder temp("args");
+        const TempFolder temp("sim_args");
         std::ofstream(temp.path / "file.txt") << "x";
         // each: the arguments, what the message must contain
         const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
@@ -120,7 +110,7 @@ namespace {
     }
 
     TEST(SimRole, RenderWithoutRobotsSaysWhatItWroteAndFails) {
-        const TempFolder temp("render");
+        const TempFolder temp("sim_render");
         const auto r = sim({"--world", empty_world(temp.path).string(), "--render", (temp.path / "pics").string()});
         EXPECT_EQ(r.status.code, 1) << r.err;
         EXPECT_THAT(r.out, HasSubstr("wrote 1 of 4 pictures"));
@@ -133,14 +123,14 @@ namespace {
     }
 
     TEST(SimRole, ARenderFolderThatCannotBeMadeIsStatus1NamingIt) {
-        const TempFolder temp("nodir");
+        const TempFolder temp("sim_nodir");
         const auto r = sim({"--world", empty_world(temp.path).string(), "--render", "/proc/kestrel_no_such/pics"});
         EXPECT_EQ(r.status.code, 1) << r.err;
         EXPECT_THAT(r.err, HasSubstr("sim: --render: cannot create the folder /proc/kestrel_no_such/pics: "));
     }
 
     TEST(SimRole, AVideoWithAHostileNameIsWrittenAndRunsNoShell) {
-        const TempFolder temp("video");
+        const TempFolder temp("sim_video");
         const std::filesystem::path video = temp.path / "x'; touch INJECTED; echo '.mp4";
         const auto r                      = sim(
             {"--world", empty_world(temp.path).string(), "--seconds", "0.2", "--fps", "10", "--video", video.string()});
@@ -154,7 +144,7 @@ namespace {
 
     TEST(SimRole, AVideoFfmpegRefusesIsAnErrorAfterTheResults) {
         // ffmpeg knows no format for a name without an extension: it exits 1 after the first frame
-        const TempFolder temp("refused");
+        const TempFolder temp("sim_refused");
         const auto r = sim({"--world",
                             empty_world(temp.path).string(),
                             "--seconds",
@@ -169,7 +159,7 @@ namespace {
     }
 
     TEST(SimRole, WithoutFfmpegTheResultsComeFirstThenTheErrorAndStatus1) {
-        const TempFolder temp("noffmpeg");
+        const TempFolder temp("sim_noffmpeg");
         const auto r = sim({"--world",
                             empty_world(temp.path).string(),
                             "--seconds",
@@ -185,7 +175,7 @@ namespace {
     }
 
     TEST(SimRole, ProgressLinesFollowSimulatedTimeAndAreOffForShortRuns) {
-        const TempFolder temp("progress");
+        const TempFolder temp("sim_progress");
         const auto world = empty_world(temp.path).string();
         const auto on    = sim({"--world", world, "--seconds", "0.3", "--progress-every", "0.1"});
         EXPECT_EQ(on.status.code, 0) << on.err;

@@ -8,6 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "kestrel/framework/TempFolder.hpp"
 #include "kestrel/process/Child.hpp"
 
 namespace {
@@ -17,18 +18,7 @@ namespace {
 
     const std::filesystem::path SCRIPTS = std::filesystem::path(KESTREL_SOURCE_DIR) / "robot/nugus/scripts";
 
-    struct TempFolder {
-        std::filesystem::path path;
-        explicit TempFolder(const std::string& name)
-            : path(std::filesystem::temp_directory_path() /
-                   ("kestrel_getup_trial_" + name + "_" + std::to_string(::getpid()))) {
-            std::filesystem::remove_all(path);
-            std::filesystem::create_directories(path);
-        }
-        ~TempFolder() { std::filesystem::remove_all(path); }
-        TempFolder(const TempFolder&)            = delete;
-        TempFolder& operator=(const TempFolder&) = delete;
-    };
+    using kestrel::testing::TempFolder;
 
     process::Captured trial(std::vector<std::string> args) {
         args.insert(args.begin(), KESTREL_GETUP_TRIAL);
@@ -67,7 +57,7 @@ namespace {
     }
 
     TEST(GetUpTrial, ABadScriptIsAnErrorNamingTheFileNotAnAbort) {
-        const TempFolder temp("bad");
+        const TempFolder temp("getup_trial_bad");
         // each: what StandUpFront.yaml holds (nothing: missing), what the message must name
         const std::vector<std::pair<std::optional<std::string>, std::string>> cases = {
             {std::nullopt, "StandUpFront.yaml: missing (the Front case plays it)"},
