@@ -1,6 +1,11 @@
 // SPDX-License-Identifier: MIT
 // The demo run as a program: bad command lines are refused with status 64 before anything runs; a run that does
-// not kick says so in its headline and exits 1; a video that cannot be written is an error after the results.
+// not kick (out of time, or its kick scripts missing) says so in its headline and exits 1; a video that cannot be
+// written is an error after the results.
+#include <filesystem>
+#include <string>
+#include <vector>
+
 #include <unistd.h>
 
 #include <gmock/gmock.h>
@@ -65,6 +70,31 @@ namespace {
         EXPECT_THAT(r.out, HasSubstr("demo: failed: did not get to kick within 0.5 s"));
         EXPECT_THAT(r.out, Not(HasSubstr("kicked")));
         EXPECT_THAT(r.out, HasSubstr("the ball was not struck"));
+    }
+
+    // the kick's script is missing: the Kick skill Fails, the play Fails with its reason, and the headline and the
+    // status say the robot did not kick (it said "kicked" and the ball moved 0 m)
+    TEST(DemoRole, AKickThatCannotBePlayedFailsTheDemoWithTheReason) {
+        const TempFolder temp("demo_no_kick_script");
+        std::filesystem::copy(std::filesystem::path(KESTREL_SOURCE_DIR) / "robot/nugus",
+                              temp.path / "nugus",
+                              std::filesystem::copy_options::recursive);
+        for (const char* script : {"KickLeft.yaml", "KickRight.yaml"}) {
+            std::filesystem::remove(temp.path / "nugus/scripts" / script);
+        }
+        std::vector<std::string> env;
+        for (char** e = environ; *e != nullptr; ++e) {
+            if (std::string(*e).rfind("KESTREL_ROBOT_DIR=", 0) != 0) {
+                env.emplace_back(*e);
+            }
+        }
+        env.push_back("KESTREL_ROBOT_DIR=" + temp.path.string());
+        const auto r = demo({}, env);
+        EXPECT_EQ(r.status.code, 1) << r.out << r.err;
+        EXPECT_THAT(r.out, HasSubstr("demo: failed: the play could not kick (no kick script: ")) << r.out;
+        EXPECT_THAT(r.out, HasSubstr("Kick")) << r.out;
+        EXPECT_THAT(r.out, Not(HasSubstr("and kicked")));
+        EXPECT_THAT(r.out, HasSubstr("ball travel:     0.00 m"));
     }
 
     TEST(DemoRole, AVideoWithAHostileNameIsWrittenAndRunsNoShell) {
