@@ -117,24 +117,23 @@ namespace kestrel::cli {
     }
 
     Parser& Parser::real(std::string name, double& target, Range range, const std::string& unit, std::string help) {
-        const std::string expected = expected_real(range, unit);
-        return add(std::move(name),
-                   "X",
-                   std::move(help) + ", " + range.describe() + " " + unit,
-                   expected,
-                   true,
-                   [&target, range, unit](std::string_view v) { target = parse_real(v, range, unit); });
+        return real_into(std::move(name), range, unit, std::move(help), [&target](double v) { target = v; });
     }
 
     Parser& Parser::real(
         std::string name, std::optional<double>& target, Range range, const std::string& unit, std::string help) {
+        return real_into(std::move(name), range, unit, std::move(help), [&target](double v) { target = v; });
+    }
+
+    Parser& Parser::real_into(
+        std::string name, Range range, const std::string& unit, std::string help, std::function<void(double)> store) {
         const std::string expected = expected_real(range, unit);
         return add(std::move(name),
                    "X",
                    std::move(help) + ", " + range.describe() + " " + unit,
                    expected,
                    true,
-                   [&target, range, unit](std::string_view v) { target = parse_real(v, range, unit); });
+                   [store = std::move(store), range, unit](std::string_view v) { store(parse_real(v, range, unit)); });
     }
 
     Parser& Parser::text(std::string name, std::string& target, const std::string& metavar, std::string help) {

@@ -163,6 +163,12 @@ namespace kestrel::cli {
                     std::string expected,
                     bool takes_value,
                     std::function<void(std::string_view)> set);
+        /// A real option whose parsed value goes to `store` (both real() overloads).
+        Parser& real_into(std::string name,
+                          Range range,
+                          const std::string& unit,
+                          std::string help,
+                          std::function<void(double)> store);
         void assign(Option& o, std::string_view value);
         Option* find(std::string_view name);
 
