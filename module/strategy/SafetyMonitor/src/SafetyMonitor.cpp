@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "SafetyMonitor.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <mutex>
 #include <string>
@@ -29,7 +28,7 @@ namespace kestrel::module::strategy {
             .field("priority", c.priority, config::Range{1, 1000000})
             .field("stop_timeout", c.stop_timeout, config::Range{0.0, 60.0}, "s");
         for (const auto& name : c.stop_for) {
-            if (std::find(nugus::SERVO_NAMES.begin(), nugus::SERVO_NAMES.end(), name) == nugus::SERVO_NAMES.end()) {
+            if (!nugus::servo_id_from_name(name)) {
                 r.fail("stop_for", "expected ServoID names (R_HIP_YAW ... HEAD_PITCH), got '" + name + "'");
             }
         }
@@ -49,9 +48,8 @@ namespace kestrel::module::strategy {
         std::vector<bool> stop_mask(const SafetyMonitorConfig& c) {
             std::vector<bool> mask(nugus::SERVO_COUNT, false);
             for (const auto& name : c.stop_for) {
-                const auto* at = std::find(nugus::SERVO_NAMES.begin(), nugus::SERVO_NAMES.end(), name);
-                if (at != nugus::SERVO_NAMES.end()) {
-                    mask[static_cast<std::size_t>(at - nugus::SERVO_NAMES.begin())] = true;
+                if (const auto id = nugus::servo_id_from_name(name)) {
+                    mask[nugus::index(*id)] = true;
                 }
             }
             return mask;
